@@ -1,0 +1,289 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Write a formula once; evaluate it in numpy or build it as nodes.
+
+A formula is a plain Python function of its inputs that only uses arithmetic operators and
+the functions of this module (``sqrt``, ``dot``, ``scale``...). Called with numpy arrays it
+computes numbers (floats are arrays of shape ``(...)``, vectors of shape ``(..., 3)``).
+Called with :class:`Sock` values it adds Math / Vector Math nodes to a node tree, so the
+node group and the numpy reference are the same source text.
+
+This module imports no ``bpy``: node creation goes through the tree object handed in.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# --------------------------------------------------------------------------------------
+# Node-side values
+
+
+@dataclass
+class Builder:
+    """Adds nodes to one node tree and lays them out left to right by dependency depth."""
+
+    tree: object
+    x0: float = 0.0
+    depth_of: dict = field(default_factory=dict)
+    rows: dict = field(default_factory=dict)
+
+    def node(self, idname, *, depth=0, **props):
+        n = self.tree.nodes.new(idname)
+        for k, v in props.items():
+            setattr(n, k, v)
+        row = self.rows.get(depth, 0)
+        self.rows[depth] = row + 1
+        n.location = (self.x0 + 200.0 * depth, -180.0 * row)
+        self.depth_of[n.name] = depth
+        return n
+
+    def link(self, out_socket, in_socket):
+        self.tree.links.new(out_socket, in_socket)
+
+    def depth(self, *values):
+        d = 0
+        for v in values:
+            if isinstance(v, Sock):
+                d = max(d, self.depth_of.get(v.socket.node.name, 0))
+        return d + 1
+
+
+def _input(node, identifier):
+    for s in node.inputs:
+        if s.identifier == identifier:
+            return s
+    raise KeyError(f"{node.bl_idname} has no input {identifier!r}")
+
+
+def _output(node, identifier):
+    for s in node.outputs:
+        if s.identifier == identifier:
+            return s
+    raise KeyError(f"{node.bl_idname} has no output {identifier!r}")
+
+
+class Sock:
+    """An output socket of a tree under construction (a float or a 3-vector)."""
+
+    __array_priority__ = 1000  # numpy scalars defer to our reflected operators
+
+    def __init__(self, builder: Builder, socket, vector: bool = False):
+        self.b = builder
+        self.socket = socket
+        self.vector = vector
+
+    # arithmetic ---------------------------------------------------------------------
+    def __add__(self, o):
+        return _binary("ADD", self, o)
+
+    def __radd__(self, o):
+        return _binary("ADD", o, self)
+
+    def __sub__(self, o):
+        return _binary("SUBTRACT", self, o)
+
+    def __rsub__(self, o):
+        return _binary("SUBTRACT", o, self)
+
+    def __mul__(self, o):
+        return _binary("MULTIPLY", self, o)
+
+    def __rmul__(self, o):
+        return _binary("MULTIPLY", o, self)
+
+    def __truediv__(self, o):
+        return _binary("DIVIDE", self, o)
+
+    def __rtruediv__(self, o):
+        return _binary("DIVIDE", o, self)
+
+    def __pow__(self, o):
+        return _binary("POWER", self, o)
+
+    def __neg__(self):
+        return _binary("MULTIPLY", self, -1.0)
+
+
+def _set_float(socket, value):
+    socket.default_value = float(value)
+
+
+def _set_vector(socket, value):
+    socket.default_value = tuple(float(c) for c in value)
+
+
+def _math(b: Builder, op, *args):
+    n = b.node("ShaderNodeMath", depth=b.depth(*args), operation=op)
+    for ident, a in zip(("Value", "Value_001", "Value_002"), args):
+        s = _input(n, ident)
+        if isinstance(a, Sock):
+            if a.vector:
+                raise TypeError(f"math {op} needs floats, got a vector")
+            b.link(a.socket, s)
+        else:
+            _set_float(s, a)
+    return Sock(b, _output(n, "Value"))
+
+
+def _vmath(b: Builder, op, *args, out="Vector"):
+    n = b.node("ShaderNodeVectorMath", depth=b.depth(*args), operation=op)
+    idents = ("Scale",) if op == "SCALE" else ()
+    slots = ("Vector", "Vector_001", "Vector_002")
+    vi = 0
+    for a in args:
+        is_vec = (isinstance(a, Sock) and a.vector) or (not isinstance(a, Sock) and np.ndim(a) == 1)
+        if op == "SCALE" and not is_vec:
+            s = _input(n, idents[0])
+        else:
+            s = _input(n, slots[vi])
+            vi += 1
+        if isinstance(a, Sock):
+            b.link(a.socket, s)
+        elif is_vec:
+            _set_vector(s, a)
+        else:
+            _set_float(s, a)
+    return Sock(b, _output(n, out), vector=(out == "Vector"))
+
+
+def _binary(op, a, c):
+    b = a.b if isinstance(a, Sock) else c.b
+    av = isinstance(a, Sock) and a.vector
+    cv = isinstance(c, Sock) and c.vector
+    if not (av or cv):
+        return _math(b, op, a, c)
+    if av and cv or op in ("ADD", "SUBTRACT"):
+        return _vmath(b, op, a, c)
+    if op == "MULTIPLY":
+        return _vmath(b, "SCALE", a, c)
+    raise TypeError(f"{op} of a vector by a float: use scale()")
+
+
+def _is_node(*args):
+    return any(isinstance(a, Sock) for a in args)
+
+
+def _builder(*args) -> Builder:
+    return next(a.b for a in args if isinstance(a, Sock))
+
+
+# --------------------------------------------------------------------------------------
+# Functions that work on both backends
+
+
+def sqrt(x):
+    return _math(x.b, "SQRT", x) if _is_node(x) else np.sqrt(x)
+
+
+def exp(x):
+    return _math(x.b, "EXPONENT", x) if _is_node(x) else np.exp(x)
+
+
+def sin(x):
+    return _math(x.b, "SINE", x) if _is_node(x) else np.sin(x)
+
+
+def cos(x):
+    return _math(x.b, "COSINE", x) if _is_node(x) else np.cos(x)
+
+
+def minimum(a, c):
+    return _math(_builder(a, c), "MINIMUM", a, c) if _is_node(a, c) else np.minimum(a, c)
+
+
+def maximum(a, c):
+    return _math(_builder(a, c), "MAXIMUM", a, c) if _is_node(a, c) else np.maximum(a, c)
+
+
+def clamp(x, lo, hi):
+    return minimum(maximum(x, lo), hi)
+
+
+def greater(a, c):
+    """1.0 where a > c, else 0.0."""
+    if _is_node(a, c):
+        return _math(_builder(a, c), "GREATER_THAN", a, c)
+    return (np.asarray(a) > c).astype(np.float64)
+
+
+def safe_div(a, c):
+    """a / c, 0 where c == 0 (matches Blender's Math DIVIDE)."""
+    if _is_node(a, c):
+        return a / c
+    a, c = np.broadcast_arrays(np.asarray(a, np.float64), np.asarray(c, np.float64))
+    out = np.zeros_like(a)
+    np.divide(a, c, out=out, where=(c != 0))
+    return out
+
+
+def dot(u, v):
+    if _is_node(u, v):
+        return _vmath(_builder(u, v), "DOT_PRODUCT", u, v, out="Value")
+    return np.sum(np.asarray(u) * np.asarray(v), axis=-1)
+
+
+def scale(v, s):
+    """A vector times a float."""
+    if _is_node(v, s):
+        return _vmath(_builder(v, s), "SCALE", v, s)
+    return np.asarray(v) * np.asarray(s)[..., None]
+
+
+def normalize(v):
+    if _is_node(v):
+        return _vmath(v.b, "NORMALIZE", v)
+    v = np.asarray(v, np.float64)
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return np.divide(v, n, out=np.zeros_like(v), where=(n != 0))
+
+
+def floor(x):
+    return _math(x.b, "FLOOR", x) if _is_node(x) else np.floor(x)
+
+
+def equal(a, c):
+    """1.0 where a and c differ by less than 0.5 (integers stored as floats), else 0.0."""
+    if _is_node(a, c):
+        return _math(_builder(a, c), "COMPARE", a, c, 0.5)
+    return (np.abs(np.asarray(a, np.float64) - c) < 0.5).astype(np.float64)
+
+
+def vexp(v):
+    """Component-wise exp of a vector (Beer-Lambert per RGB channel)."""
+    if not _is_node(v):
+        return np.exp(np.asarray(v, np.float64))
+    b = v.b
+    sep = b.node("ShaderNodeSeparateXYZ", depth=b.depth(v))
+    b.link(v.socket, _input(sep, "Vector"))
+    comb = b.node("ShaderNodeCombineXYZ", depth=b.depth(v) + 2)
+    for axis in "XYZ":
+        e = exp(Sock(b, _output(sep, axis)))
+        b.link(e.socket, _input(comb, axis))
+    return Sock(b, _output(comb, "Vector"), vector=True)
+
+
+def splat(x):
+    """A float repeated into a vector."""
+    if not _is_node(x):
+        x = np.asarray(x, np.float64)
+        return np.stack([x, x, x], axis=-1)
+    b = x.b
+    comb = b.node("ShaderNodeCombineXYZ", depth=b.depth(x))
+    for axis in "XYZ":
+        b.link(x.socket, _input(comb, axis))
+    return Sock(b, _output(comb, "Vector"), vector=True)
+
+
+def mix(a, c, t):
+    """Floats: a where t = 0, c where t = 1."""
+    return a * (1.0 - t) + c * t
+
+
+def vmix(a, c, t):
+    """Vectors: a where t = 0, c where t = 1 (t a float)."""
+    return scale(a, 1.0 - t) + scale(c, t)
+
+
+PI = math.pi

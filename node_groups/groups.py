@@ -1,0 +1,124 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Node groups built from formulas: get-or-create by name, versioned, sockets by name.
+
+A :class:`Formula` wraps a function of :mod:`node_groups.expr` values. Called with numpy
+values it evaluates; called with node sockets it instantiates its node group (building it
+on first use, or rebuilding it in place when the stored version is older), so a formula
+used inside another group becomes a group node rather than a copy of its nodes.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from . import expr
+
+VERSION_KEY = "seawater_version"
+
+_GROUP_NODE = {"ShaderNodeTree": "ShaderNodeGroup", "GeometryNodeTree": "GeometryNodeGroup"}
+_SOCKET = {
+    "FLOAT": "NodeSocketFloat",
+    "VECTOR": "NodeSocketVector",
+    "GEOMETRY": "NodeSocketGeometry",
+    "INT": "NodeSocketInt",
+    "BOOL": "NodeSocketBool",
+    "COLOR": "NodeSocketColor",
+    "SHADER": "NodeSocketShader",
+    "MATERIAL": "NodeSocketMaterial",
+}
+
+
+def get_or_create_tree(name: str, tree_type: str, version: int):
+    """The node group called ``name``; (re)built when missing or older than ``version``.
+
+    Returns ``(tree, fresh)``; a fresh tree is empty and must be filled by the caller.
+    Rebuilding happens in place, so every user of the group (modifiers, materials, other
+    groups) keeps pointing at it and no ``.001`` copy appears.
+    """
+    import bpy
+
+    tree = bpy.data.node_groups.get(name)
+    if tree is not None and tree.bl_idname != tree_type:
+        raise ValueError(f"node group {name!r} exists but is a {tree.bl_idname}, not a {tree_type}")
+    if tree is not None and tree.get(VERSION_KEY, 0) >= version:
+        return tree, False
+    if tree is None:
+        tree = bpy.data.node_groups.new(name, tree_type)
+    tree.nodes.clear()
+    tree.interface.clear()
+    tree[VERSION_KEY] = version
+    return tree, True
+
+
+def add_interface(tree, inputs, outputs):
+    """Declare sockets; ``inputs`` rows are (name, kind, default[, min, max])."""
+    for row in inputs:
+        name, kind, default = row[:3]
+        s = tree.interface.new_socket(name, in_out="INPUT", socket_type=_SOCKET[kind])
+        if default is not None:
+            s.default_value = default
+        if len(row) > 3:
+            s.min_value, s.max_value = row[3], row[4]
+    for name, kind in outputs:
+        tree.interface.new_socket(name, in_out="OUTPUT", socket_type=_SOCKET[kind])
+
+
+def socket_identifier(tree, name: str, in_out: str = "INPUT") -> str:
+    """The identifier of a group socket found by name (for modifier keys, say)."""
+    for item in tree.interface.items_tree:
+        if item.item_type == "SOCKET" and item.in_out == in_out and item.name == name:
+            return item.identifier
+    raise KeyError(f"node group {tree.name!r} has no {in_out.lower()} socket {name!r}")
+
+
+@dataclass(frozen=True)
+class Formula:
+    fn: object
+    name: str
+    tree_type: str
+    inputs: tuple  # (name, "FLOAT" | "VECTOR", default)
+    outputs: tuple  # (name, "FLOAT" | "VECTOR")
+    version: int = 1
+
+    def __call__(self, *args):
+        if not expr._is_node(*args):
+            return self.fn(*args)
+        b = expr._builder(*args)
+        group = self.ensure()
+        node = b.node(_GROUP_NODE[self.tree_type], depth=b.depth(*args), node_tree=group)
+        for (name, kind, _default), value in zip(self.inputs, args):
+            sock = node.inputs[name]
+            if isinstance(value, expr.Sock):
+                b.link(value.socket, sock)
+            elif kind == "VECTOR":
+                sock.default_value = tuple(float(c) for c in value)
+            else:
+                sock.default_value = float(value)
+        outs = tuple(expr.Sock(b, node.outputs[n], vector=(k == "VECTOR")) for n, k in self.outputs)
+        return outs[0] if len(outs) == 1 else outs
+
+    def ensure(self):
+        tree, fresh = get_or_create_tree(self.name, self.tree_type, self.version)
+        if fresh:
+            add_interface(tree, self.inputs, self.outputs)
+            b = expr.Builder(tree, x0=200.0)
+            gin = b.node("NodeGroupInput", depth=0)
+            args = [expr.Sock(b, gin.outputs[n], vector=(k == "VECTOR")) for n, k, _ in self.inputs]
+            res = self.fn(*args)
+            res = res if isinstance(res, tuple) else (res,)
+            gout = b.node("NodeGroupOutput", depth=max(b.depth_of.values()) + 1)
+            for (n, _k), r in zip(self.outputs, res):
+                if isinstance(r, expr.Sock):
+                    b.link(r.socket, gout.inputs[n])
+                else:
+                    gout.inputs[n].default_value = r
+        return tree
+
+
+def formula(name, tree_type, inputs, outputs, version=1):
+    """Decorator: turn a function of expr values into a :class:`Formula`."""
+
+    def wrap(fn):
+        f = Formula(fn, name, tree_type, tuple(inputs), tuple(outputs), version)
+        return f
+
+    return wrap

@@ -1,0 +1,121 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The paper's light model (Section 3, Eqs. 2-6), each formula once.
+
+Every function works on numpy arrays (the reference) and on node sockets (the shader);
+the ``Formula`` ones also exist as node groups named "SeaWater ...".
+Conventions: ``I`` is the incident direction (camera -> surface), ``V = -I`` points to the
+viewer, ``L`` to the light, ``N`` is the unit normal on the air side. See docs/light-model.md
+for the errata of the printed equations.
+"""
+from __future__ import annotations
+
+from .expr import PI, clamp, dot, exp, greater, maximum, minimum, mix, normalize, scale, sqrt, vmix
+from .groups import formula
+
+SHADER = "ShaderNodeTree"
+# Smallest cosine in a denominator: keeps grazing pixels finite instead of NaN.
+EPS_COS = 1e-4
+
+
+def reflect(I, N):
+    """Eq. 2: R = I - 2 N (N . I)."""
+    return I - scale(N, 2.0 * dot(N, I))
+
+
+def schlick_f0(n1, n2):
+    """Reflectance at normal incidence from the two refractive indices."""
+    r = (n1 - n2) / (n1 + n2)
+    return r * r
+
+
+@formula(
+    "SeaWater Fresnel",
+    SHADER,
+    inputs=[("Cosine", "FLOAT", 1.0), ("IOR Outside", "FLOAT", 1.0), ("IOR Inside", "FLOAT", 1.333)],
+    outputs=[("Fresnel", "FLOAT"), ("F0", "FLOAT")],
+)
+def fresnel(cos_beta, n1, n2):
+    """Eq. 4, Schlick: F = F0 + (1 - F0)(1 - cos beta)^5 with cos beta = V . H."""
+    f0 = schlick_f0(n1, n2)
+    one_minus = 1.0 - clamp(cos_beta, 0.0, 1.0)
+    return f0 + (1.0 - f0) * (one_minus * one_minus * one_minus * one_minus * one_minus), f0
+
+
+@formula(
+    "SeaWater Beckmann",
+    SHADER,
+    inputs=[("Cos Alpha", "FLOAT", 1.0), ("Roughness", "FLOAT", 0.3)],
+    outputs=[("D", "FLOAT")],
+)
+def beckmann(cos_alpha, m):
+    """Eq. 6 as Beckmann wrote it: D = exp(-tan^2 a / m^2) / (pi m^2 cos^4 a).
+
+    ``alpha`` is the angle between N and H (the paper's text says V and H: an erratum).
+    """
+    c = clamp(cos_alpha, EPS_COS, 1.0)
+    c2 = c * c
+    tan2 = (1.0 - c2) / c2
+    m2 = m * m
+    return exp(-tan2 / m2) / (PI * m2 * c2 * c2)
+
+
+@formula(
+    "SeaWater Geometry",
+    SHADER,
+    inputs=[("NdotH", "FLOAT", 1.0), ("NdotV", "FLOAT", 1.0), ("NdotL", "FLOAT", 1.0), ("VdotH", "FLOAT", 1.0)],
+    outputs=[("G", "FLOAT")],
+)
+def geometric_attenuation(nh, nv, nl, vh):
+    """Cook-Torrance masking and shadowing: min(1, 2 NH NV / VH, 2 NH NL / VH)."""
+    vh = maximum(vh, EPS_COS)
+    return minimum(1.0, minimum(2.0 * nh * nv / vh, 2.0 * nh * nl / vh))
+
+
+@formula(
+    "SeaWater Cook-Torrance",
+    SHADER,
+    inputs=[
+        ("Normal", "VECTOR", (0.0, 0.0, 1.0)),
+        ("View", "VECTOR", (0.0, 0.0, 1.0)),
+        ("Light", "VECTOR", (0.0, 0.0, 1.0)),
+        ("Roughness", "FLOAT", 0.3),
+        ("IOR Outside", "FLOAT", 1.0),
+        ("IOR Inside", "FLOAT", 1.333),
+        ("Ks", "FLOAT", PI / 4.0),
+        ("Irradiance", "FLOAT", 1.0),
+    ],
+    outputs=[("Specular", "FLOAT"), ("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT")],
+)
+def cook_torrance(N, V, L, m, n1, n2, ks, irradiance):
+    """Eq. 5: ks F/pi D G / ((N.V)(N.L)) max(N.L, 0) E, with E = I/r^2 (point) or the sun's.
+
+    With ks = pi/4 this is the normalised microfacet lobe F D G / (4 (N.V)(N.L)).
+    """
+    H = normalize(L + V)
+    nh = dot(N, H)
+    nv = dot(N, V)
+    nl = dot(N, L)
+    vh = dot(V, H)
+    F, _f0 = fresnel(vh, n1, n2)
+    D = beckmann(nh, m)
+    G = geometric_attenuation(nh, nv, nl, vh)
+    lit = greater(nl, 0.0) * greater(nv, 0.0)
+    denom = maximum(nv, EPS_COS) * maximum(nl, EPS_COS)
+    spec = ks * F / PI * D * G / denom * maximum(nl, 0.0) * irradiance * lit
+    return spec, F, D, G
+
+
+def refract(I, N, n1, n2):
+    """Eq. 3, Snell: n1 sin(theta_I) = n2 sin(theta_T), from either side of the surface.
+
+    Returns (T, tir): the transmitted direction and 1.0 where total internal reflection
+    happens (then T is the reflected direction). ``N`` faces the side of index ``n1``.
+    """
+    below = greater(dot(I, N), 0.0)  # the ray travels along N: it comes from the n2 side
+    Nf = scale(N, 1.0 - 2.0 * below)
+    eta = mix(n1 / n2, n2 / n1, below)
+    c1 = -dot(Nf, I)
+    k = 1.0 - eta * eta * (1.0 - c1 * c1)
+    tir = greater(0.0, k)
+    T = scale(I, eta) + scale(Nf, eta * c1 - sqrt(maximum(k, 0.0)))
+    return vmix(T, reflect(I, Nf), tir), tir

@@ -1,0 +1,155 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The "SeaWater Surface" shader group: the paper's light model assembled.
+
+    out = foam_mix( refl * F * Glossy(R)  +  (1 - refl * F) * transmitted  +  spec * Eq5 )
+
+* Reflection (Eq. 2): a sharp Glossy BSDF, i.e. real reflection rays in Cycles and ray-traced
+  reflections in EEVEE, weighted by the Schlick Fresnel term (Eq. 4) at N . V.
+* Refraction (Eq. 3): a Refraction BSDF through the surface, attenuated by Beer-Lambert
+  absorption along the refracted ray down to the floor (``Floor Depth``), plus the light the
+  water body scatters back (``Water Color``) where it is not transmitted.
+* Specular (Eqs. 5-6): the Cook-Torrance lobe with a Beckmann distribution, evaluated for the
+  sun's actual direction (``Sun Direction``, driven from the sun object) and added as
+  emission; the sun lamp itself is kept out of glossy rays so the highlight is counted once.
+* ``Debug`` > 0 replaces the shader by one term as emission (see DEBUG), for the tests.
+"""
+from __future__ import annotations
+
+from . import expr, optics
+from .expr import Sock, dot, equal, greater, maximum, normalize, scale, splat, vexp, vmix
+from .groups import add_interface, get_or_create_tree
+
+NAME = "SeaWater Surface"
+VERSION = 1
+
+# Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
+DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9}
+VECTOR_CHANNELS = ("R", "T", "N", "V")
+
+INPUTS = (
+    ("Normal", "VECTOR", (0.0, 0.0, 0.0)),
+    ("Use Normal Map", "FLOAT", 0.0, 0.0, 1.0),
+    ("IOR", "FLOAT", 1.333, 1.0, 4.0),
+    ("Roughness", "FLOAT", 0.2, 0.001, 1.0),
+    ("Ks", "FLOAT", optics.PI / 4.0, 0.0, 10.0),
+    ("Water Color", "COLOR", (0.02, 0.12, 0.16, 1.0)),
+    ("Absorption", "VECTOR", (0.45, 0.07, 0.03)),
+    ("Floor Depth", "FLOAT", 1000.0, 0.0, 1e6),
+    ("Sun Direction", "VECTOR", (0.0, 0.0, 1.0)),
+    ("Sun Irradiance", "FLOAT", 3.0, 0.0, 1e5),
+    ("Sun Color", "COLOR", (1.0, 1.0, 1.0, 1.0)),
+    ("Reflection", "FLOAT", 1.0, 0.0, 1.0),
+    ("Refraction", "FLOAT", 1.0, 0.0, 1.0),
+    ("Specular", "FLOAT", 1.0, 0.0, 1.0),
+    ("Foam", "FLOAT", 1.0, 0.0, 1.0),
+    ("Foam Amount", "FLOAT", 0.0, 0.0, 1.0),
+    ("Foam Color", "COLOR", (0.9, 0.92, 0.92, 1.0)),
+    ("Debug", "INT", 0, 0, 9),
+)
+OUTPUTS = (("Shader", "SHADER"),)
+
+
+def ensure():
+    tree, fresh = get_or_create_tree(NAME, "ShaderNodeTree", VERSION)
+    if fresh:
+        add_interface(tree, INPUTS, OUTPUTS)
+        _build(tree)
+    return tree
+
+
+def _pair(b, node, first, second):
+    """Link two shaders into a Mix/Add Shader's two shader inputs (same name, two ids)."""
+    b.link(first, expr._input(node, "Shader"))
+    b.link(second, expr._input(node, "Shader_001"))
+
+
+def _shader(b, idname, depth, **inputs):
+    n = b.node(idname, depth=depth)
+    for name, v in inputs.items():
+        sock = n.inputs[name]
+        if isinstance(v, Sock):
+            b.link(v.socket, sock)
+        else:
+            sock.default_value = v
+    return n
+
+
+def _build(tree):
+    b = expr.Builder(tree)
+    gin = b.node("NodeGroupInput", depth=0)
+
+    def inp(name, vector=False):
+        return Sock(b, gin.outputs[name], vector=vector)
+
+    geo = b.node("ShaderNodeNewGeometry", depth=0)
+    N_geo = Sock(b, geo.outputs["Normal"], vector=True)
+    V = Sock(b, geo.outputs["Incoming"], vector=True)
+    N = normalize(vmix(N_geo, inp("Normal", True), inp("Use Normal Map")))
+    I = scale(V, -1.0)
+    L = normalize(inp("Sun Direction", True))
+    ior = inp("IOR")
+
+    R = optics.reflect(I, N)
+    T, _tir = optics.refract(I, N, 1.0, ior)
+    F_view, _f0 = optics.fresnel(dot(N, V), 1.0, ior)
+    spec, F, D, G = optics.cook_torrance(N, V, L, inp("Roughness"), 1.0, ior, inp("Ks"), inp("Sun Irradiance"))
+
+    # Beer-Lambert down the refracted ray to a flat floor: path = depth / |T.z|.
+    down = maximum(-dot(T, (0.0, 0.0, 1.0)), 1e-3)
+    path = inp("Floor Depth") / down
+    transmittance = vexp(scale(inp("Absorption", True), -path))
+    refr_on = inp("Refraction")
+    refl_w = inp("Reflection") * F_view
+    deep = scale(splat(1.0) - transmittance, refr_on) + splat(1.0 - refr_on)
+
+    d = 20
+    glossy = _shader(b, "ShaderNodeBsdfGlossy", d, Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0, Normal=N)
+    glossy.distribution = "SHARP" if "SHARP" in _enum(glossy, "distribution") else "GGX"
+    refraction = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
+    refraction.distribution = "SHARP" if "SHARP" in _enum(refraction, "distribution") else "GGX"
+    b.link(transmittance.socket, refraction.inputs["Color"])
+    body = _shader(b, "ShaderNodeEmission", d, Strength=1.0)
+    b.link((_color(b, inp("Water Color", True)) * deep).socket, body.inputs["Color"])
+    # transmitted = refraction (if on) + scattered body colour
+    refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
+    add_body = _shader(b, "ShaderNodeAddShader", d + 2)
+    _pair(b, add_body, refraction.outputs["BSDF"], body.outputs["Emission"])
+    _pair(b, refr_mix, body.outputs["Emission"], add_body.outputs["Shader"])
+    fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=refl_w)
+    _pair(b, fres, refr_mix.outputs["Shader"], glossy.outputs["BSDF"])
+
+    highlight = _shader(b, "ShaderNodeEmission", d + 3)
+    b.link((_color(b, inp("Sun Color", True)) * splat(spec * inp("Specular"))).socket, highlight.inputs["Color"])
+    highlight.inputs["Strength"].default_value = 1.0
+    lit = _shader(b, "ShaderNodeAddShader", d + 4)
+    _pair(b, lit, fres.outputs["Shader"], highlight.outputs["Emission"])
+
+    foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=1.0, Normal=N_geo)
+    b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
+    foam_mix = _shader(b, "ShaderNodeMixShader", d + 5, Fac=inp("Foam") * inp("Foam Amount"))
+    _pair(b, foam_mix, lit.outputs["Shader"], foam_bsdf.outputs["BSDF"])
+
+    # Debug channels as emission.
+    dbg = inp("Debug")
+    half = (0.5, 0.5, 0.5)
+    channels = {"F": F, "D": D, "G": G, "SPECULAR": spec, "FRESNEL_VIEW": F_view, "R": R, "T": T, "N": N, "V": V}
+    value = splat(0.0)
+    for name, term in channels.items():
+        v = scale(term, 0.5) + half if name in VECTOR_CHANNELS else splat(term)
+        value = value + scale(v, equal(dbg, DEBUG[name]))
+    debug = _shader(b, "ShaderNodeEmission", d + 5, Strength=1.0)
+    b.link(value.socket, debug.inputs["Color"])
+    out_mix = _shader(b, "ShaderNodeMixShader", d + 6, Fac=greater(dbg, 0.5))
+    _pair(b, out_mix, foam_mix.outputs["Shader"], debug.outputs["Emission"])
+    gout = b.node("NodeGroupOutput", depth=d + 7)
+    b.link(out_mix.outputs["Shader"], gout.inputs["Shader"])
+    return tree
+
+
+def _enum(node, prop):
+    return {e.identifier for e in node.bl_rna.properties[prop].enum_items}
+
+
+def _color(b, sock):
+    """Colour sockets enter vector math as vectors (Blender converts implicitly)."""
+    return Sock(b, sock.socket, vector=True)

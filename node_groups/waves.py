@@ -1,0 +1,56 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The height field of Eq. 1 as a sum of directional waves, each term stated once.
+
+One wave of amplitude A, wave vector k = (kx, ky), angular frequency w and phase p is
+
+    theta = kx x + ky y - w t + p
+    H     = A cos(theta)                            (the paper's height field)
+    D     = -lambda (k/|k|) A sin(theta)            (Gerstner / choppy horizontal offset)
+    dH/dx = -kx A sin(theta),  dH/dy = -ky A sin(theta)
+    dDx/dx = -lambda kx^2/|k| A cos(theta) ... (the Jacobian of the horizontal map)
+
+The Geometry Nodes sea sums :func:`wave_terms` over the wave table in a repeat zone; the
+numpy reference (seawater_addon.core.waves) evaluates the same function directly at
+arbitrary points, and a separable matrix form on grids, tested against both.
+"""
+from __future__ import annotations
+
+from .expr import clamp, floor, safe_div, sqrt, sin, cos
+
+
+def wave_terms(x, y, t, amp, kx, ky, omega, phase, chop):
+    """Contribution of one wave: (H, Dx, Dy, dH/dx, dH/dy, Jxx, Jyy, Jxy).
+
+    Jxx = dDx/dx, Jyy = dDy/dy, Jxy = dDx/dy = dDy/dx. Products of per-wave constants are
+    grouped first so that node evaluation computes them once, not per vertex.
+    """
+    k = sqrt(kx * kx + ky * ky)
+    ux = safe_div(kx, k)
+    uy = safe_div(ky, k)
+    theta = kx * x + ky * y + (phase - omega * t)
+    c = cos(theta)
+    s = sin(theta)
+    h = amp * c
+    dx = (-chop * ux * amp) * s
+    dy = (-chop * uy * amp) * s
+    gx = (-kx * amp) * s
+    gy = (-ky * amp) * s
+    jxx = (-chop * ux * kx * amp) * c
+    jyy = (-chop * uy * ky * amp) * c
+    jxy = (-chop * ux * ky * amp) * c
+    return h, dx, dy, gx, gy, jxx, jyy, jxy
+
+
+def jacobian(jxx, jyy, jxy):
+    """Determinant of the horizontal map (x, y) -> (x + Dx, y + Dy); < 0 where it folds."""
+    return (1.0 + jxx) * (1.0 + jyy) - jxy * jxy
+
+
+def foam_amount(J, threshold, softness):
+    """Foam coverage in [0, 1]: 0 where J >= threshold, 1 once J is softness below it."""
+    return clamp((threshold - J) / softness, 0.0, 1.0)
+
+
+def wrap_time(t, period):
+    """t modulo the loop period (t itself when period is 0): keeps float32 phases small."""
+    return t - period * floor(safe_div(t, period))

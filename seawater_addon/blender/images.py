@@ -1,0 +1,117 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Image files through the OpenImageIO that Blender bundles, and bpy.data images.
+
+Files are written to a temporary name beside the target and renamed, so a reader never
+sees half an image, and an existing file is only replaced when the caller says so.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import bpy
+import numpy as np
+
+from ..core.params import ParameterError
+
+FORMATS = {  # suffix -> {depth name: OIIO type}
+    ".png": {"8": "uint8", "16": "uint16"},
+    ".exr": {"half": "half", "float": "float"},
+}
+DEFAULT_DEPTH = {".png": "16", ".exr": "half"}
+
+
+def oiio():
+    bpy.utils.expose_bundled_modules()
+    import OpenImageIO
+
+    return OpenImageIO
+
+
+def check_output(path, overwrite=False, label="output"):
+    """Fail early, naming ``label``, when ``path`` cannot or may not be written."""
+    path = Path(path)
+    if path.suffix.lower() not in FORMATS:
+        raise ParameterError(f"{label}: expected a .png or .exr file, got {str(path)!r}")
+    if path.exists() and not overwrite:
+        raise ParameterError(f"{label}: {path} exists; pass overwrite (--overwrite) to replace it")
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise ParameterError(f"{label}: folder {parent} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise ParameterError(f"{label}: folder {parent} is not writable")
+    return path
+
+
+def write_image(path, pixels, depth=None, overwrite=False, label="output"):
+    """Write an (H, W, C) float array in [0, 1] (file order) as PNG or EXR, tagged data."""
+    path = check_output(path, overwrite, label)
+    suffix = path.suffix.lower()
+    depth = depth or DEFAULT_DEPTH[suffix]
+    if depth not in FORMATS[suffix]:
+        raise ParameterError(f"depth: expected one of {', '.join(FORMATS[suffix])} for {suffix}, got {depth!r}")
+    OpenImageIO = oiio()
+    pixels = np.ascontiguousarray(pixels, np.float32)
+    h, w, c = pixels.shape
+    spec = OpenImageIO.ImageSpec(w, h, c, FORMATS[suffix][depth])
+    spec.attribute("oiio:ColorSpace", "Non-Color")
+    if suffix == ".exr":
+        spec.attribute("compression", "zip")
+    tmp = path.with_name(f".{path.stem}.partial{path.suffix}")
+    out = OpenImageIO.ImageOutput.create(str(tmp))
+    if out is None or not out.open(str(tmp), spec):
+        raise ParameterError(f"{label}: cannot write {path}: {OpenImageIO.geterror()}")
+    try:
+        ok = out.write_image(pixels)
+    finally:
+        out.close()
+    if not ok:
+        tmp.unlink(missing_ok=True)
+        raise ParameterError(f"{label}: writing {path} failed: {out.geterror()}")
+    os.replace(tmp, path)
+    return path
+
+
+def read_image(path):
+    """(H, W, C) float32 pixels of an image file, in file order."""
+    OpenImageIO = oiio()
+    inp = OpenImageIO.ImageInput.open(str(path))
+    if inp is None:
+        raise ParameterError(f"image: cannot read {path}: {OpenImageIO.geterror()}")
+    try:
+        return np.asarray(inp.read_image("float"), np.float32)
+    finally:
+        inp.close()
+
+
+def load_data_image(path, name=None, pack=False):
+    """Load (or reload) an image file into bpy.data as non-colour data."""
+    path = Path(path)
+    if not path.is_file():
+        raise ParameterError(f"image: {path} does not exist")
+    img = bpy.data.images.load(str(path), check_existing=True)
+    if name:
+        img.name = name
+    img.reload()
+    img.colorspace_settings.name = "Non-Color"
+    if pack:
+        img.pack()
+    return img
+
+
+def data_image_from_pixels(name, pixels):
+    """A packed-in-memory bpy image (non-colour float) from (H, W, 3) pixels in file order."""
+    h, w, _ = pixels.shape
+    img = bpy.data.images.get(name)
+    if img is None or tuple(img.size) != (w, h):
+        if img is not None:
+            bpy.data.images.remove(img)
+        img = bpy.data.images.new(name, w, h, alpha=False, float_buffer=True, is_data=True)
+    img.colorspace_settings.name = "Non-Color"  # before the pixels: changing it regenerates them
+    rgba = np.ones((h, w, 4), np.float32)
+    rgba[..., :3] = pixels[::-1]  # Blender stores rows bottom-up
+    img.pixels.foreach_set(rgba.ravel())
+    img.update()
+    img.file_format = "OPEN_EXR"  # packed losslessly as float (PNG would quantise to 8 bits)
+    img.pack()
+    return img

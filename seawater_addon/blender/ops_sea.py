@@ -1,0 +1,77 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Operators that create and edit seas."""
+from __future__ import annotations
+
+import bpy
+
+from ..core.params import SEA, ParameterError, SeaParams
+from . import sea_object
+from .props import blender_property
+
+
+class SEAWATER_OT_add_sea(bpy.types.Operator):
+    """Add a sea: a grid displaced by ocean-spectrum waves (Geometry Nodes)"""
+
+    bl_idname = "seawater.add_sea"
+    bl_label = "Add Sea"
+    bl_options = {"REGISTER", "UNDO"}
+
+    size: blender_property(SEA["size"])
+    resolution: blender_property(SEA["resolution"])
+    waves: blender_property(SEA["waves"])
+    spectrum: blender_property(SEA["spectrum"])
+    wind_speed: blender_property(SEA["wind_speed"])
+    seed: blender_property(SEA["seed"])
+
+    @classmethod
+    def poll(cls, context):
+        if context.mode != "OBJECT":
+            cls.poll_message_set("Switch to Object Mode to add a sea")
+            return False
+        if context.collection is None or context.collection.library is not None:
+            cls.poll_message_set("The active collection is linked from a library and cannot be edited")
+            return False
+        return True
+
+    def execute(self, context):
+        try:
+            params = SeaParams(
+                size=self.size, resolution=self.resolution, waves=self.waves,
+                spectrum=self.spectrum, wind_speed=self.wind_speed, seed=self.seed,
+            )
+            from . import shading
+
+            obj = sea_object.create_sea(context.collection, params, material=shading.sea_material())
+        except ParameterError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        for o in context.selected_objects:
+            o.select_set(False)
+        obj.select_set(True)
+        context.view_layer.objects.active = obj
+        return {"FINISHED"}
+
+
+class SEAWATER_OT_update_sea(bpy.types.Operator):
+    """Rebuild the active sea's waves from its settings"""
+
+    bl_idname = "seawater.update_sea"
+    bl_label = "Update Sea"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        if not sea_object.is_sea(context.active_object):
+            cls.poll_message_set("The active object is not a sea")
+            return False
+        return True
+
+    def execute(self, context):
+        obj = context.active_object
+        if not sea_object.update_sea(obj):
+            self.report({"ERROR"}, obj.seawater.error)
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+classes = (SEAWATER_OT_add_sea, SEAWATER_OT_update_sea)

@@ -1,0 +1,119 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The "Sea Water" sidebar tab of the 3D View (N panel)."""
+from __future__ import annotations
+
+import bpy
+
+from ..core.params import SEA_SPECS
+from . import sea_object, shading
+
+
+class _SeaWaterPanel:
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "Sea Water"
+
+
+class SEAWATER_PT_main(_SeaWaterPanel, bpy.types.Panel):
+    bl_label = "Sea Water"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.operator("seawater.add_sea", icon="MOD_OCEAN")
+        obj = context.active_object
+        if not sea_object.is_sea(obj):
+            layout.label(text="Select a sea to edit it", icon="INFO")
+
+
+class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
+    bl_label = "Sea"
+    bl_parent_id = "SEAWATER_PT_main"
+
+    @classmethod
+    def poll(cls, context):
+        return sea_object.is_sea(context.active_object)
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        s = context.active_object.seawater
+        if s.error:
+            layout.label(text=s.error, icon="ERROR")
+        for spec in SEA_SPECS:
+            layout.prop(s, spec.name)
+        layout.operator("seawater.update_sea", icon="FILE_REFRESH")
+
+
+class SEAWATER_PT_normal_map(_SeaWaterPanel, bpy.types.Panel):
+    bl_label = "Normal Map"
+    bl_parent_id = "SEAWATER_PT_main"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        s = context.scene.seawater
+        layout.prop(s, "normal_map_resolution")
+        layout.prop(s, "normal_map_bump_radius")
+        layout.prop(s, "normal_map_size")
+        layout.prop(s, "normal_map_path")
+        layout.operator("seawater.generate_normal_map", icon="IMAGE_DATA")
+
+
+class SEAWATER_PT_shading(_SeaWaterPanel, bpy.types.Panel):
+    bl_label = "Shading"
+    bl_parent_id = "SEAWATER_PT_main"
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.active_object
+        return sea_object.is_sea(obj) and shading.surface_node(obj.active_material) is not None
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        node = shading.surface_node(context.active_object.active_material)
+        for name in shading.PANEL_INPUTS:
+            layout.prop(node.inputs[name], "default_value", text=name)
+
+
+class SEAWATER_PT_lighting(_SeaWaterPanel, bpy.types.Panel):
+    bl_label = "Lighting"
+    bl_parent_id = "SEAWATER_PT_main"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        sun = next((o for o in context.scene.objects if o.type == "LIGHT" and o.data.type == "SUN"), None)
+        if sun is None:
+            layout.label(text="No sun light in the scene", icon="INFO")
+            return
+        layout.prop(sun, "rotation_euler", text="Sun Direction")
+        layout.prop(sun.data, "angle", text="Angular Size")
+        layout.prop(sun.data, "energy", text="Irradiance")
+        world = context.scene.world
+        if world is not None:
+            layout.prop(world, "name", text="Sky")
+
+
+class SEAWATER_PT_render(_SeaWaterPanel, bpy.types.Panel):
+    bl_label = "Render"
+    bl_parent_id = "SEAWATER_PT_main"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        layout = self.layout
+        layout.prop(context.scene.render, "engine", text="Engine")
+        layout.prop(context.scene.render, "resolution_x")
+        layout.prop(context.scene.render, "resolution_y")
+
+
+classes = (
+    SEAWATER_PT_main,
+    SEAWATER_PT_sea,
+    SEAWATER_PT_normal_map,
+    SEAWATER_PT_shading,
+    SEAWATER_PT_lighting,
+    SEAWATER_PT_render,
+)

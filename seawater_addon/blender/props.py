@@ -1,0 +1,98 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Blender properties, generated from the parameter tables in core.params.
+
+``Object.seawater`` holds one sea's settings; ``Scene.seawater`` the scene-wide ones.
+"""
+from __future__ import annotations
+
+import bpy
+
+from ..core import params as P
+from ..core.normalmap import NORMAL_MAP_SPECS
+
+_OPEN_MIN = 1e-3  # Blender properties have closed ranges; "> 0" becomes ">= 0.001"
+
+
+def blender_property(spec: P.Spec, update=None):
+    """A bpy property with the spec's default, range and description."""
+    kw = {"name": spec.name.replace("_", " ").title(), "description": spec.doc, "default": spec.default}
+    if update is not None:
+        kw["update"] = update
+    if spec.kind is bool:
+        return bpy.props.BoolProperty(**kw)
+    if spec.choices:
+        items = [(c, c.replace("_", " ").title(), "") for c in spec.choices]
+        return bpy.props.EnumProperty(items=items, **kw)
+    if spec.kind is tuple:
+        return bpy.props.FloatVectorProperty(size=spec.length, **kw)
+    if spec.kind is str:
+        return bpy.props.StringProperty(**kw)
+    lo = spec.lo
+    if lo is not None and spec.lo_open:
+        lo = lo + (_OPEN_MIN if spec.kind is float else 1)
+    limits = {}
+    if lo is not None:
+        limits["min"] = lo
+    if spec.hi is not None:
+        limits["max"] = spec.hi
+    if spec.kind is int:
+        return bpy.props.IntProperty(**kw, **limits)
+    return bpy.props.FloatProperty(**kw, **limits)
+
+
+def _sea_changed(self, context):
+    if self.suspend_updates or not self.is_sea:
+        return
+    from . import sea_object
+
+    sea_object.update_sea(self.id_data)
+
+
+def _annotations(specs, update=None):
+    return {s.name: blender_property(s, update) for s in specs}
+
+
+SEAWATER_PG_sea = type(
+    "SEAWATER_PG_sea",
+    (bpy.types.PropertyGroup,),
+    {
+        "__doc__": "Settings of one sea object",
+        "__annotations__": {
+            "is_sea": bpy.props.BoolProperty(name="Is Sea", default=False, options={"HIDDEN"}),
+            "suspend_updates": bpy.props.BoolProperty(default=False, options={"HIDDEN", "SKIP_SAVE"}),
+            "error": bpy.props.StringProperty(name="Error", default="", options={"SKIP_SAVE"}),
+            **_annotations(P.SEA_SPECS, _sea_changed),
+        },
+    },
+)
+
+
+SEAWATER_PG_scene = type(
+    "SEAWATER_PG_scene",
+    (bpy.types.PropertyGroup,),
+    {
+        "__doc__": "Scene-wide settings: the normal-map generator",
+        "__annotations__": {
+            **{f"normal_map_{s.name}": blender_property(s) for s in NORMAL_MAP_SPECS},
+            "normal_map_path": bpy.props.StringProperty(
+                name="File",
+                description="Where to write the normal map (.png or .exr; empty: keep it in the .blend)",
+                default="",
+                subtype="FILE_PATH",
+            ),
+        },
+    },
+)
+
+
+classes = (SEAWATER_PG_sea, SEAWATER_PG_scene)
+
+
+def register_pointers():
+    bpy.types.Object.seawater = bpy.props.PointerProperty(type=SEAWATER_PG_sea)
+    bpy.types.Scene.seawater = bpy.props.PointerProperty(type=SEAWATER_PG_scene)
+
+
+def unregister_pointers():
+    del bpy.types.Scene.seawater
+    del bpy.types.Object.seawater

@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Register every module's ``classes`` tuple, then the ``seawater`` pointers."""
+from __future__ import annotations
+
+import bpy
+
+from . import ops_normal_map, ops_sea, panels, props
+
+MODULES = (props, ops_sea, ops_normal_map, panels)
+
+
+def all_classes():
+    return tuple(cls for m in MODULES for cls in m.classes)
+
+
+def register():
+    for cls in all_classes():
+        bpy.utils.register_class(cls)
+    props.register_pointers()
+
+
+def unregister():
+    props.unregister_pointers()
+    for cls in reversed(all_classes()):
+        bpy.utils.unregister_class(cls)

@@ -1,0 +1,41 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Render settings for the sea, in EEVEE (the real-time preview) and Cycles (the check)."""
+from __future__ import annotations
+
+ENGINE_IDS = {"EEVEE": "BLENDER_EEVEE", "CYCLES": "CYCLES"}
+
+
+def configure(scene, engine, samples=16, resolution=None, sun=None, file_format="PNG"):
+    """Set what the sea needs and nothing else: engine, samples, ray tracing, shadows."""
+    scene.render.engine = ENGINE_IDS[engine]
+    if resolution is not None:
+        scene.render.resolution_x, scene.render.resolution_y = resolution
+        scene.render.resolution_percentage = 100
+    if engine == "EEVEE":
+        ee = scene.eevee
+        ee.taa_render_samples = samples
+        ee.use_raytracing = True  # reflections and refraction through the surface
+        ee.ray_tracing_method = "SCREEN"
+        ee.use_shadows = True
+    else:
+        cy = scene.cycles
+        cy.device = "CPU"
+        cy.samples = samples
+        cy.use_adaptive_sampling = False
+        cy.use_denoising = False
+        cy.max_bounces = 8
+        cy.glossy_bounces = 4
+        cy.transmission_bounces = 8
+        cy.caustics_reflective = False
+        cy.caustics_refractive = False
+        cy.seed = 0
+    if sun is not None and sun.data.angle > 0:
+        sun.data.use_shadow = True
+    img = scene.render.image_settings
+    if file_format == "EXR":
+        img.file_format = "OPEN_EXR"
+        img.color_depth = "32"
+    else:
+        img.file_format = "PNG"
+        img.color_mode = "RGB"
+        img.color_depth = "8"

@@ -1,0 +1,92 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Build a Blender scene from a validated scene file (core.scene_file.SceneSpec)."""
+from __future__ import annotations
+
+import math
+
+import bpy
+from mathutils import Vector
+
+from ..core.scene_file import SceneSpec
+from . import render_setup, sea_object, shading, sphere
+
+
+def sun_vector(elevation_deg, azimuth_deg):
+    """Unit vector from the ground towards the sun."""
+    el, az = math.radians(elevation_deg), math.radians(azimuth_deg)
+    return Vector((math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)))
+
+
+def _aim(obj, target, axis):
+    direction = Vector(target) - obj.location
+    obj.rotation_euler = direction.to_track_quat(axis, "Y").to_euler()
+
+
+def build_scene(spec: SceneSpec):
+    """A new bpy scene named after the spec, holding camera, sun, sky, sea (and sphere)."""
+    scene = bpy.data.scenes.new(spec.name)
+    try:
+        _fill(scene, spec)
+    except Exception:
+        bpy.data.scenes.remove(scene)  # never leave a half-built scene behind
+        raise
+    return scene
+
+
+def _fill(scene, spec: SceneSpec):
+    r = spec.render
+    scene.render.fps = r["fps"]
+    scene.frame_start, scene.frame_end = r["frame_start"], r["frame_end"]
+    scene.frame_current = r["frame_start"]
+
+    cam_data = bpy.data.cameras.new(spec.name + " Camera")
+    cam_data.lens = spec.camera["lens"]
+    cam_data.clip_end = spec.camera["clip_end"]
+    cam = bpy.data.objects.new(spec.name + " Camera", cam_data)
+    cam.location = spec.camera["location"]
+    _aim(cam, spec.camera["look_at"], "-Z")
+    scene.collection.objects.link(cam)
+    scene.camera = cam
+
+    sun_data = bpy.data.lights.new(spec.name + " Sun", "SUN")
+    sun_data.energy = spec.sun["strength"]
+    sun_data.color = spec.sun["color"]
+    sun_data.angle = math.radians(spec.sun["angle"])
+    sun = bpy.data.objects.new(spec.name + " Sun", sun_data)
+    L = sun_vector(spec.sun["elevation"], spec.sun["azimuth"])
+    sun.rotation_euler = L.to_track_quat("Z", "Y").to_euler()
+    scene.collection.objects.link(sun)
+
+    scene.world = _world(spec)
+
+    if spec.sea_enabled:
+        mat = shading.sea_material(spec.sea, spec.shading, sun=sun, name=spec.name + " Sea", scene=scene)
+        sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)
+    if spec.sphere["enabled"]:
+        sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
+    render_setup.configure(scene, r["engine"], samples=r["samples"], resolution=r["resolution"],
+                           sun=sun, file_format=r["format"])
+    return scene
+
+
+def _world(spec: SceneSpec):
+    sky = spec.sky
+    world = bpy.data.worlds.new(spec.name + " Sky")
+    nt = world.node_tree
+    nt.nodes.clear()
+    bg = nt.nodes.new("ShaderNodeBackground")
+    out = nt.nodes.new("ShaderNodeOutputWorld")
+    nt.links.new(bg.outputs["Background"], out.inputs["Surface"])
+    bg.inputs["Strength"].default_value = sky["strength"]
+    if sky["type"] == "COLOR":
+        bg.inputs["Color"].default_value = (*sky["color"], 1.0)
+        return world
+    tex = nt.nodes.new("ShaderNodeTexSky")
+    tex.sky_type = "MULTIPLE_SCATTERING"
+    tex.sun_disc = False  # the sun lamp and the material's Eq. 5 highlight stand for it
+    tex.sun_elevation = math.radians(max(spec.sun["elevation"], 0.0))
+    tex.sun_rotation = math.radians(spec.sun["azimuth"] + 90.0)
+    tex.air_density = sky["air_density"]
+    tex.aerosol_density = sky["aerosol_density"]
+    nt.links.new(tex.outputs["Color"], bg.inputs["Color"])
+    return world

@@ -1,0 +1,146 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Sea objects: a wave-table mesh with the "SeaWater Sea" Geometry Nodes modifier.
+
+Settings live on ``object.seawater``; :func:`update_sea` rewrites the wave table and the
+modifier inputs in place, so editing a setting never creates a new object or node group.
+"""
+from __future__ import annotations
+
+import bpy
+import numpy as np
+
+from ..core import waves as W
+from ..core.params import SEA_SPECS, SeaParams, check_grid_fits
+from ..nodes import node_groups
+
+sea_group = node_groups.sea
+MODIFIER = "SeaWater"
+
+# Modifier inputs fed from object settings: socket name -> SeaParams field.
+_INPUTS = {
+    "Size": "size",
+    "Resolution": "resolution",
+    "Choppiness": "choppiness",
+    "Time Scale": "time_scale",
+    "Time Offset": "time_offset",
+    "Loop Period": "loop_period",
+    "Foam Threshold": "foam_threshold",
+    "Foam Softness": "foam_softness",
+}
+
+
+def params_of(obj) -> SeaParams:
+    """The validated settings of a sea object (raises ParameterError naming the bad one)."""
+    s = obj.seawater
+    return SeaParams(**{spec.name: getattr(s, spec.name) for spec in SEA_SPECS})
+
+
+def is_sea(obj) -> bool:
+    return obj is not None and obj.type == "MESH" and obj.seawater.is_sea and MODIFIER in obj.modifiers
+
+
+def write_wave_table(mesh, waves: W.WaveSet):
+    """One vertex per wave carrying the wave's columns as float point attributes."""
+    mesh.clear_geometry()
+    mesh.vertices.add(len(waves))
+    for name, column in waves.table().items():
+        attr = mesh.attributes.new(name, "FLOAT", "POINT")
+        attr.data.foreach_set("value", np.ascontiguousarray(column, np.float32))
+    mesh.update()
+
+
+def apply_params(obj, params: SeaParams):
+    """Push validated settings into the object's wave table and modifier."""
+    check_grid_fits(params.resolution, params.resolution)
+    write_wave_table(obj.data, W.make_waves(params))
+    mod = obj.modifiers[MODIFIER]
+    tree = mod.node_group
+    for socket, field in _INPUTS.items():
+        mod[node_groups.groups.socket_identifier(tree, socket)] = getattr(params, field)
+    obj.update_tag()
+
+
+def set_params(obj, params: SeaParams):
+    """Store settings on the object (without triggering one update per property)."""
+    s = obj.seawater
+    s.suspend_updates = True
+    try:
+        for spec in SEA_SPECS:
+            setattr(s, spec.name, getattr(params, spec.name))
+    finally:
+        s.suspend_updates = False
+
+
+def set_material(obj, material):
+    """The sea's material, carried by the modifier (the generated grid has no slots)."""
+    mod = obj.modifiers[MODIFIER]
+    mod[node_groups.groups.socket_identifier(mod.node_group, "Material")] = material
+    if not obj.data.materials:
+        obj.data.materials.append(material)  # so the material panel and active_material show it
+    else:
+        obj.data.materials[0] = material
+    obj.update_tag()
+
+
+def update_sea(obj):
+    """Re-derive the sea from its settings; a bad combination is kept as ``error``."""
+    from ..core.params import ParameterError
+
+    try:
+        params = params_of(obj)
+        apply_params(obj, params)
+    except ParameterError as e:
+        obj.seawater.error = str(e)
+        return False
+    obj.seawater.error = ""
+    return True
+
+
+def create_sea(collection, params: SeaParams, name: str = "Sea", material=None):
+    """A new sea object linked into ``collection``; nothing is created if params are bad."""
+    check_grid_fits(params.resolution, params.resolution)
+    tree = sea_group.ensure()
+    mesh = bpy.data.meshes.new(name + " Waves")
+    obj = bpy.data.objects.new(name, mesh)
+    try:
+        mod = obj.modifiers.new(MODIFIER, "NODES")
+        mod.node_group = tree
+        obj.seawater.is_sea = True
+        set_params(obj, params)
+        apply_params(obj, params)
+        if material is not None:
+            set_material(obj, material)
+    except Exception:
+        # Leave no half-built object behind, then let the caller see the error.
+        bpy.data.objects.remove(obj)
+        bpy.data.meshes.remove(mesh)
+        raise
+    collection.objects.link(obj)
+    return obj
+
+
+def evaluated_positions(obj, depsgraph=None):
+    """Vertex positions of the evaluated sea, (N, 3) float32, in Blender's grid order."""
+    depsgraph = depsgraph or bpy.context.evaluated_depsgraph_get()
+    ev = obj.evaluated_get(depsgraph)
+    mesh = ev.to_mesh()
+    try:
+        n = len(mesh.vertices)
+        co = np.empty(n * 3, np.float32)
+        mesh.attributes["position"].data.foreach_get("vector", co)
+        return co.reshape(n, 3)
+    finally:
+        ev.to_mesh_clear()
+
+
+def evaluated_attribute(obj, name, depsgraph=None):
+    depsgraph = depsgraph or bpy.context.evaluated_depsgraph_get()
+    ev = obj.evaluated_get(depsgraph)
+    mesh = ev.to_mesh()
+    try:
+        a = mesh.attributes[name]
+        out = np.empty(len(a.data), np.float32)
+        a.data.foreach_get("value", out)
+        return out
+    finally:
+        ev.to_mesh_clear()

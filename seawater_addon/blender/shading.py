@@ -1,0 +1,203 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The sea material: the "SeaWater Surface" group fed by the geometry, a detail normal map
+and the sun (through drivers, so moving the sun moves the highlight without Python)."""
+from __future__ import annotations
+
+import math
+
+import bpy
+import numpy as np
+
+from ..core import normalmap, waves as W
+from ..core.params import SHADING_SPECS, SeaParams, defaults
+from ..nodes import node_groups
+from . import images
+
+surface = node_groups.surface
+MATERIAL = "SeaWater"
+GROUP_NODE = "SeaWater Surface"
+DETAIL_IMAGE = "SeaWater Detail Normals"
+
+# shading setting -> surface group input
+_SOCKETS = {
+    "ior": "IOR",
+    "roughness": "Roughness",
+    "ks": "Ks",
+    "water_color": "Water Color",
+    "absorption": "Absorption",
+    "floor_depth": "Floor Depth",
+    "reflection": "Reflection",
+    "refraction": "Refraction",
+    "specular": "Specular",
+    "normal_map": "Use Normal Map",
+    "foam": "Foam",
+}
+
+
+def surface_node(material):
+    return material.node_tree.nodes.get(GROUP_NODE) if material and material.node_tree else None
+
+
+def apply_shading(material, shading: dict):
+    node = surface_node(material)
+    for key, socket in _SOCKETS.items():
+        v = shading[key]
+        if socket in ("Water Color",):
+            v = (*v, 1.0)
+        node.inputs[socket].default_value = v if isinstance(v, tuple) else float(v)
+    nmap = material.node_tree.nodes.get("Detail Normal Map")
+    if nmap is not None:
+        nmap.inputs["Strength"].default_value = shading["normal_map_strength"]
+
+
+def detail_image(sea: SeaParams, shading: dict):
+    """The sea-detail normal map: the spectrum's waves shorter than the grid can show."""
+    spacing = sea.size / (sea.resolution - 1)
+    k_min = 2.0 * np.pi / max(2.0 * spacing, 1e-6)  # below the grid's Nyquist wavelength
+    pixels = normalmap.detail_normal_map(
+        shading["detail_size"], shading["detail_tile"], lambda w: W.spectrum(sea, w),
+        k_min, math.radians(sea.wind_direction), sea.spreading, sea.seed, sea.depth,
+    )
+    return images.data_image_from_pixels(DETAIL_IMAGE, pixels)
+
+
+def _socket(sockets, identifier):
+    """Mix nodes repeat socket names per data type; identifiers are unique."""
+    return next(s for s in sockets if s.identifier == identifier)
+
+
+def _link(nt, a, b):
+    nt.links.new(a, b)
+
+
+def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=None, name=MATERIAL, scene=None):
+    """A new sea material; ``sun`` (a sun light object) drives the highlight when given."""
+    sea = sea or SeaParams()
+    shading = {**defaults(SHADING_SPECS), **(shading or {})}
+    mat = bpy.data.materials.new(name)
+    nt = mat.node_tree
+    nt.nodes.clear()
+    group = nt.nodes.new("ShaderNodeGroup")
+    group.node_tree = surface.ensure()
+    group.name = group.label = GROUP_NODE
+    group.location = (400, 0)
+    out = nt.nodes.new("ShaderNodeOutputMaterial")
+    out.location = (700, 0)
+    _link(nt, group.outputs["Shader"], out.inputs["Surface"])
+
+    foam = nt.nodes.new("ShaderNodeAttribute")
+    foam.attribute_name = node_groups.sea.ATTR_FOAM
+    foam.location = (0, -300)
+    _link(nt, foam.outputs["Fac"], group.inputs["Foam Amount"])
+
+    # Detail normals: two layers of the tileable map scrolled along the wind at the phase
+    # speed of the map's longest wave, at two scales, averaged before decoding.
+    uv = nt.nodes.new("ShaderNodeUVMap")
+    uv.uv_map = node_groups.sea.UV_MAP
+    uv.location = (-900, 200)
+    img = detail_image(sea, shading)
+    tiles = sea.size / shading["detail_tile"]
+    spacing = sea.size / (sea.resolution - 1)
+    speed = float(W.phase_speed(2.0 * np.pi / max(2.0 * spacing, 1e-6), sea.depth))
+    wind = math.radians(sea.wind_direction)
+    mix = nt.nodes.new("ShaderNodeMix")
+    mix.data_type = "RGBA"
+    _socket(mix.inputs, "Factor_Float").default_value = 0.5
+    mix.location = (-200, 200)
+    for i, (scale, rate) in enumerate(((1.0, 1.0), (1.618, 0.786))):
+        mapping = nt.nodes.new("ShaderNodeMapping")
+        mapping.name = f"Detail Layer {i}"
+        mapping.location = (-700, 300 - 300 * i)
+        mapping.inputs["Scale"].default_value = (tiles * scale, tiles * scale, 1.0)
+        _link(nt, uv.outputs["UV"], mapping.inputs["Vector"])
+        # UV offset per second along the wind: speed / tile, scaled with the layer.
+        uv_rate = speed * rate / shading["detail_tile"] * scale
+        for axis, comp in ((0, math.cos(wind)), (1, math.sin(wind))):
+            _time_driver(mapping.inputs["Location"], axis, -uv_rate * comp, scene or bpy.context.scene)
+        tex = nt.nodes.new("ShaderNodeTexImage")
+        tex.image = img
+        tex.interpolation = "Linear"
+        tex.extension = "REPEAT"
+        tex.location = (-450, 300 - 300 * i)
+        _link(nt, mapping.outputs["Vector"], tex.inputs["Vector"])
+        _link(nt, tex.outputs["Color"], _socket(mix.inputs, "A_Color" if i == 0 else "B_Color"))
+    nmap = nt.nodes.new("ShaderNodeNormalMap")
+    nmap.name = "Detail Normal Map"
+    nmap.space = "TANGENT"
+    nmap.uv_map = node_groups.sea.UV_MAP
+    nmap.location = (50, 200)
+    _link(nt, _socket(mix.outputs, "Result_Color"), nmap.inputs["Color"])
+    _link(nt, nmap.outputs["Normal"], group.inputs["Normal"])
+
+    apply_shading(mat, shading)
+    # EEVEE: ray-traced refraction through the surface, like Cycles' refraction rays.
+    mat.surface_render_method = "DITHERED"
+    mat.use_raytrace_refraction = True
+    if sun is not None:
+        follow_sun(mat, sun)
+    return mat
+
+
+def _time_driver(socket, index, per_second, scene):
+    """socket.default_value[index] = scene seconds * per_second (a Python-free driver)."""
+    fc = socket.driver_add("default_value", index)
+    drv = fc.driver
+    drv.type = "SCRIPTED"
+    var = drv.variables.new()
+    var.name = "fps"
+    var.type = "SINGLE_PROP"
+    var.targets[0].id_type = "SCENE"
+    var.targets[0].id = scene
+    var.targets[0].data_path = "render.fps"
+    drv.expression = f"frame / fps * {per_second:.9g}"
+    return fc
+
+
+# The sun's +Z axis (towards the sun) from its world-space XYZ Euler angles. Drivers read
+# transforms through TRANSFORMS variables (a matrix_world path is not refreshed for render
+# depsgraphs); these are Blender's simple expressions, so no Python runs per frame.
+_SUN_AXIS = (
+    "cos(c)*sin(b)*cos(a) + sin(c)*sin(a)",
+    "sin(c)*sin(b)*cos(a) - cos(c)*sin(a)",
+    "cos(b)*cos(a)",
+)
+
+
+def follow_sun(material, sun):
+    """Drive the surface's sun inputs from ``sun``: direction (its +Z axis), strength, colour."""
+    node = surface_node(material)
+    for i in range(3):
+        fc = node.inputs["Sun Direction"].driver_add("default_value", i)
+        drv = fc.driver
+        drv.type = "SCRIPTED"
+        for name, channel in (("a", "ROT_X"), ("b", "ROT_Y"), ("c", "ROT_Z")):
+            var = drv.variables.new()
+            var.name = name
+            var.type = "TRANSFORMS"
+            t = var.targets[0]
+            t.id = sun
+            t.transform_type = channel
+            t.transform_space = "WORLD_SPACE"
+            t.rotation_mode = "XYZ"
+        drv.expression = _SUN_AXIS[i]
+        _prop_driver(node.inputs["Sun Color"], i, sun, f"data.color[{i}]")
+    _prop_driver(node.inputs["Sun Irradiance"], None, sun, "data.energy")
+    # The highlight is the material's Eq. 5; keep the lamp out of glossy rays (Cycles)
+    # and out of specular lighting (EEVEE) so it is not counted twice.
+    sun.visible_glossy = False
+    sun.data.specular_factor = 0.0
+
+
+def _prop_driver(socket, index, obj, path):
+    fc = socket.driver_add("default_value", index) if index is not None else socket.driver_add("default_value")
+    drv = fc.driver
+    drv.type = "AVERAGE"
+    var = drv.variables.new()
+    var.type = "SINGLE_PROP"
+    var.targets[0].id_type = "OBJECT"
+    var.targets[0].id = obj
+    var.targets[0].data_path = path
+    return fc
+
+
+PANEL_INPUTS = tuple(_SOCKETS.values())

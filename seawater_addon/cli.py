@@ -1,0 +1,174 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Command line: ``python -m seawater_addon render|normal-map ...`` (see --help).
+
+Errors in options, scene files or paths are one line on stderr and exit code 2; a render
+whose frames did not all get written exits 1; success exits 0.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from .core import frames as F
+from .core.normalmap import NORMAL_MAP
+from .core.params import ParameterError
+
+EXIT_FAILED_FRAMES = 1
+EXIT_USAGE = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, no usage dump, no traceback
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def _positive_int(name, lo, hi):
+    def parse(text):
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer {lo}..{hi}, got {text!r}") from None
+        if not lo <= v <= hi:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer {lo}..{hi}, got {v}")
+        return v
+
+    return parse
+
+
+def _spec_arg(spec):
+    def parse(text):
+        try:
+            value = spec.kind(text)
+            return spec.check(value, "--")
+        except (ValueError, ParameterError) as e:
+            raise argparse.ArgumentTypeError(
+                str(e) if isinstance(e, ParameterError) else f"--{spec.name}: expected {spec.describe()}, got {text!r}"
+            ) from None
+
+    return parse
+
+
+def build_parser():
+    p = _Parser(prog="seawater", description="Sea water for Blender: batch renders and texture generation.")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    r = sub.add_parser("render", help="render a scene file", description="Render a scene file (TOML) in the background.")
+    r.add_argument("scene", help="scene file, e.g. sample_scenes/default.toml")
+    r.add_argument("--engine", type=str.upper, choices=["EEVEE", "CYCLES"], help="override [render] engine")
+    r.add_argument("--frames", help="A or A-B (default: the scene's frame_start-frame_end)")
+    r.add_argument("--chunk", help="i/n: render only the i-th of n equal parts of the frames (render farms)")
+    r.add_argument("--out", default="out", help="output folder (default: out)")
+    r.add_argument("--resolution", help="WxH, e.g. 640x360")
+    r.add_argument("--samples", type=_positive_int("--samples", 1, 65536), help="samples per pixel")
+    r.add_argument("--format", type=str.upper, choices=["PNG", "EXR"], help="override [render] format")
+    r.add_argument("--overwrite", action="store_true", help="re-render frames that already exist")
+    r.add_argument("--save-blend", metavar="FILE", help="also save the built scene as a .blend (renders without the add-on)")
+
+    n = sub.add_parser("normal-map", help="write the sphere-disc normal map",
+                       description="Write the paper's TexGenSphereNormalMap texture (PNG or EXR).")
+    n.add_argument("--resolution", type=_spec_arg(NORMAL_MAP["resolution"]), default=10, help="discs per row and column")
+    n.add_argument("--bump-radius", type=_spec_arg(NORMAL_MAP["bump_radius"]), default=0.5, help="disc radius in cell units")
+    n.add_argument("--size", type=_spec_arg(NORMAL_MAP["size"]), default=1024, help="image side in pixels")
+    n.add_argument("--depth", help="PNG: 8 or 16 (default 16); EXR: half or float (default half)")
+    n.add_argument("-o", "--output", required=True, help="output file, .png or .exr")
+    n.add_argument("--overwrite", action="store_true", help="replace an existing file")
+    return p
+
+
+def _fail(message):
+    print(f"seawater: error: {message}", file=sys.stderr)
+    return EXIT_USAGE
+
+
+def cmd_render(args):
+    from dataclasses import replace
+
+    from .core.scene_file import load_scene
+
+    try:
+        spec = load_scene(args.scene)
+        render = dict(spec.render)
+        if args.engine:
+            render["engine"] = args.engine
+        if args.format:
+            render["format"] = args.format
+        if args.resolution:
+            render["resolution"] = F.parse_resolution(args.resolution)
+        if args.samples:
+            render["samples"] = args.samples
+        first, last = (F.parse_frames(args.frames) if args.frames else (render["frame_start"], render["frame_end"]))
+        chunk = F.parse_chunk(args.chunk) if args.chunk else (1, 1)
+        render["frame_start"], render["frame_end"] = first, last
+        spec = replace(spec, render=render)
+        out = Path(args.out)
+        _check_out_dir(out)
+        if args.save_blend:
+            _check_new_file(Path(args.save_blend), args.overwrite, "--save-blend")
+    except ParameterError as e:
+        return _fail(str(e))
+
+    frames = F.chunk_frames(first, last, chunk)
+    from .blender import batch, scene_build, session
+
+    session.start()
+    try:
+        scene = scene_build.build_scene(spec)
+    except ParameterError as e:
+        return _fail(str(e))
+    if args.save_blend:
+        session.save_blend(scene, args.save_blend)
+        print(f"saved {args.save_blend}")
+    t0 = time.perf_counter()
+    result = batch.render_frames(scene, frames, out, spec.name, render["engine"], render["format"], args.overwrite)
+    total = time.perf_counter() - t0
+    print(f"{len(result.written)} written, {len(result.skipped)} skipped, {len(result.failed)} failed "
+          f"of {len(frames)} frames in {total:.1f} s")
+    for frame, msg in sorted(result.failed.items()):
+        print(f"failed frame {frame}: {msg}", file=sys.stderr)
+    return 0 if result.ok else EXIT_FAILED_FRAMES
+
+
+def _check_out_dir(out: Path):
+    import os
+
+    if out.exists() and not out.is_dir():
+        raise ParameterError(f"--out: {out} exists and is not a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise ParameterError(f"--out: cannot create {out} ({e.strerror})") from None
+    if not os.access(out, os.W_OK):
+        raise ParameterError(f"--out: folder {out} is not writable")
+
+
+def _check_new_file(path: Path, overwrite, label):
+    if path.suffix != ".blend":
+        raise ParameterError(f"{label}: expected a .blend file, got {str(path)!r}")
+    if path.exists() and not overwrite:
+        raise ParameterError(f"{label}: {path} exists; pass --overwrite to replace it")
+    if not path.parent.is_dir():
+        raise ParameterError(f"{label}: folder {path.parent} does not exist")
+
+
+def cmd_normal_map(args):
+    from .blender import images, session
+    from .core.normalmap import TexGenSphereNormalMap
+
+    session.start(register=False)
+    try:
+        gen = TexGenSphereNormalMap(args.resolution, args.bump_radius)
+        images.check_output(args.output, args.overwrite, "--output")
+        t0 = time.perf_counter()
+        pixels = gen.image(args.size, args.size)
+        path = images.write_image(args.output, pixels, depth=args.depth, overwrite=args.overwrite, label="--output")
+    except ParameterError as e:
+        return _fail(str(e))
+    print(f"{path} ({args.size}x{args.size}, {time.perf_counter() - t0:.2f} s)")
+    return 0
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
+    return {"render": cmd_render, "normal-map": cmd_normal_map}[args.command](args)

@@ -1,0 +1,55 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Frame ranges, farm chunks and output names for batch renders (pure Python)."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from .params import ParameterError
+
+FRAME_MAX = 1_000_000
+
+
+def parse_frames(text: str):
+    """'7' or '1-250' -> (first, last)."""
+    m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", text or "")
+    if not m:
+        raise ParameterError(f"--frames: expected A or A-B with whole numbers, got {text!r}")
+    a = int(m.group(1))
+    b = int(m.group(2)) if m.group(2) is not None else a
+    if b < a or b > FRAME_MAX:
+        raise ParameterError(f"--frames: expected A-B with A <= B <= {FRAME_MAX}, got {text!r}")
+    return a, b
+
+
+def parse_chunk(text: str):
+    """'i/n' (1-based) -> (i, n)."""
+    m = re.fullmatch(r"\s*(\d+)\s*/\s*(\d+)\s*", text or "")
+    if not m or not 1 <= int(m.group(1)) <= int(m.group(2)):
+        raise ParameterError(f"--chunk: expected i/n with 1 <= i <= n, got {text!r}")
+    return int(m.group(1)), int(m.group(2))
+
+
+def chunk_frames(first: int, last: int, chunk=(1, 1)):
+    """The frames of chunk i of n: contiguous, sizes differing by at most one."""
+    i, n = chunk
+    frames = list(range(first, last + 1))
+    size, extra = divmod(len(frames), n)
+    start = (i - 1) * size + min(i - 1, extra)
+    return frames[start : start + size + (1 if i <= extra else 0)]
+
+
+def parse_resolution(text: str):
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text or "")
+    if not m or not (1 <= int(m.group(1)) <= 16384 and 1 <= int(m.group(2)) <= 16384):
+        raise ParameterError(f"--resolution: expected WxH with 1..16384 pixels each, got {text!r}")
+    return int(m.group(1)), int(m.group(2))
+
+
+def frame_path(out_dir, name, engine, frame, fmt="PNG"):
+    return Path(out_dir) / f"{name}_{engine.lower()}_{frame:04d}.{fmt.lower()}"
+
+
+def partial_path(path: Path) -> Path:
+    """Where a frame is written before it is renamed into place."""
+    return path.with_name(f".{path.stem}.partial{path.suffix}")

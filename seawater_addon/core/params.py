@@ -1,0 +1,213 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Parameter tables: one place that says each setting's type, range and meaning.
+
+The scene-file loader, the Blender properties (their min/max and descriptions) and the
+validation errors all read these tables, so a range is stated once.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields, make_dataclass
+
+GRID_RESOLUTION_MAX = 2048  # vertices per side: 4.2M vertices, the top of the paper's Figure 9
+WAVES_MAX = 256
+BYTES_PER_VERTEX = 160  # measured order of a displaced GN grid with UVs and 3 attributes
+
+
+class ParameterError(ValueError):
+    """A setting outside its allowed range; the message names it and the range."""
+
+
+@dataclass(frozen=True)
+class Spec:
+    name: str
+    kind: type  # float, int, bool, str, tuple
+    default: object
+    lo: float | None = None
+    hi: float | None = None
+    lo_open: bool = False  # lo itself is not allowed (size > 0)
+    choices: tuple = ()
+    length: int = 0  # for tuples
+    doc: str = ""
+
+    def describe(self) -> str:
+        if self.choices:
+            return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind is tuple:
+            return f"a list of {self.length} numbers"
+        name = {float: "a number", int: "an integer", bool: "true or false", str: "a string"}[self.kind]
+        parts = []
+        if self.lo is not None:
+            parts.append(f"{'>' if self.lo_open else '>='} {self.lo:g}")
+        if self.hi is not None:
+            parts.append(f"<= {self.hi:g}")
+        return name + (" " + " and ".join(parts) if parts else "")
+
+    def check(self, value, where: str = ""):
+        """Return ``value`` converted to this kind, or raise ParameterError naming it."""
+        label = f"{where}{self.name}"
+        ok_types = {float: (int, float), int: (int,), bool: (bool,), str: (str,), tuple: (list, tuple)}[self.kind]
+        if isinstance(value, bool) and self.kind is not bool:
+            raise ParameterError(f"{label}: expected {self.describe()}, got {value!r}")
+        if not isinstance(value, ok_types):
+            raise ParameterError(f"{label}: expected {self.describe()}, got {type(value).__name__} {value!r}")
+        if self.kind is tuple:
+            if len(value) != self.length or not all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value
+            ):
+                raise ParameterError(f"{label}: expected {self.describe()}, got {value!r}")
+            return tuple(float(v) for v in value)
+        if self.choices:
+            if value not in self.choices:
+                raise ParameterError(f"{label}: expected {self.describe()}, got {value!r}")
+            return value
+        if self.kind in (float, int):
+            if not math.isfinite(value):
+                raise ParameterError(f"{label}: expected {self.describe()}, got {value!r}")
+            bad_lo = self.lo is not None and (value <= self.lo if self.lo_open else value < self.lo)
+            bad_hi = self.hi is not None and value > self.hi
+            if bad_lo or bad_hi:
+                raise ParameterError(f"{label}: expected {self.describe()}, got {value!r}")
+            return self.kind(value)
+        return value
+
+
+SPECTRA = ("PHILLIPS", "PIERSON_MOSKOWITZ", "JONSWAP")
+
+SEA_SPECS = (
+    Spec("size", float, 200.0, 0.0, 1e5, lo_open=True, doc="Side of the square sea patch in metres"),
+    Spec("resolution", int, 256, 2, GRID_RESOLUTION_MAX, doc="Grid vertices per side"),
+    Spec("spectrum", str, "JONSWAP", choices=SPECTRA, doc="Ocean wave spectrum"),
+    Spec("waves", int, 32, 1, WAVES_MAX, doc="Number of wave components K"),
+    Spec("seed", int, 1, 0, 2**31 - 1, doc="Random seed of directions and phases"),
+    Spec("wind_speed", float, 8.0, 0.0, 60.0, doc="Wind speed at 10-19.5 m, metres per second"),
+    Spec("wind_direction", float, 0.0, -360.0, 360.0, doc="Direction the wind blows towards, degrees from +X"),
+    Spec("fetch", float, 100_000.0, 0.0, 1e7, lo_open=True, doc="Fetch (JONSWAP) in metres"),
+    Spec("depth", float, 200.0, 0.0, 1e5, lo_open=True, doc="Water depth in metres (finite-depth dispersion)"),
+    Spec("spreading", float, 8.0, 0.0, 100.0, doc="Directional spreading exponent s of cos^2s(theta/2)"),
+    Spec("gamma", float, 3.3, 1.0, 10.0, doc="JONSWAP peak enhancement"),
+    Spec("sigma", float, 0.0, 0.0, 1.0, doc="JONSWAP peak width; 0 uses 0.07 below / 0.09 above the peak"),
+    Spec("min_wavelength", float, 1.0, 0.0, 1e4, lo_open=True, doc="Shortest wave in metres"),
+    Spec("max_wavelength", float, 200.0, 0.0, 1e5, lo_open=True, doc="Longest wave in metres"),
+    Spec("choppiness", float, 0.0, 0.0, 4.0, doc="Horizontal (Gerstner) displacement; 0 is the paper's height field"),
+    Spec("tile", bool, False, doc="Snap waves to the tile lattice so the sea repeats every 'size' metres"),
+    Spec("loop_period", float, 0.0, 0.0, 1e5, doc="Seconds after which the animation repeats; 0 for no loop"),
+    Spec("time_scale", float, 1.0, 0.0, 100.0, doc="Simulation seconds per scene second"),
+    Spec("time_offset", float, 0.0, -1e6, 1e6, doc="Simulation time at frame 0, seconds"),
+    Spec("foam_threshold", float, 0.6, -2.0, 2.0, doc="Foam where the Jacobian falls below this"),
+    Spec("foam_softness", float, 0.3, 0.0, 10.0, lo_open=True, doc="Jacobian range over which foam fades in"),
+)
+
+
+def spec_table(specs):
+    return {s.name: s for s in specs}
+
+
+SEA = spec_table(SEA_SPECS)
+
+
+class _SeaChecks:
+    """Cross-field checks and loading shared by the generated SeaParams dataclass."""
+
+    def __post_init__(self):
+        for f in fields(self):
+            SEA[f.name].check(getattr(self, f.name))
+        if self.min_wavelength >= self.max_wavelength:
+            raise ParameterError(
+                f"min_wavelength: expected a number below max_wavelength ({self.max_wavelength:g}), "
+                f"got {self.min_wavelength:g}"
+            )
+        if self.tile and self.max_wavelength > self.size:
+            raise ParameterError(
+                f"max_wavelength: a tiled sea needs waves no longer than size ({self.size:g} m), "
+                f"got {self.max_wavelength:g}"
+            )
+
+    @classmethod
+    def from_mapping(cls, values: dict, where: str = ""):
+        checked = {}
+        for k, v in values.items():
+            if k not in SEA:
+                raise ParameterError(f"{where}{k}: unknown sea setting (known: {', '.join(SEA)})")
+            checked[k] = SEA[k].check(v, where)
+        return cls(**checked)
+
+
+# The dataclass is generated from the table so that names and defaults are stated once.
+SeaParams = make_dataclass(
+    "SeaParams",
+    [(s.name, s.kind, field(default=s.default)) for s in SEA_SPECS],
+    bases=(_SeaChecks,),
+    frozen=True,
+)
+SeaParams.__doc__ = "Validated settings of one sea (see SEA_SPECS for units and ranges)."
+
+
+def check_grid_fits(resolution_x: int, resolution_y: int, available_bytes: int | None = None):
+    """Refuse a grid before anything is allocated when it cannot fit in memory."""
+    for n in (resolution_x, resolution_y):
+        SEA["resolution"].check(n)
+    need = resolution_x * resolution_y * BYTES_PER_VERTEX
+    if available_bytes is None:
+        available_bytes = available_memory()
+    if available_bytes is not None and need > available_bytes:
+        raise ParameterError(
+            f"resolution: a {resolution_x}x{resolution_y} grid needs about {_bytes(need)}, "
+            f"more than the {_bytes(available_bytes)} available"
+        )
+    return need
+
+
+def _bytes(n):
+    return f"{n / 2**30:.1f} GiB" if n >= 2**30 else f"{n / 2**20:.0f} MiB"
+
+
+def available_memory():
+    import os
+
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def defaults(specs):
+    return {s.name: s.default for s in specs}
+
+
+
+
+SHADING_SPECS = (
+    Spec("ior", float, 1.333, 1.0, 4.0, doc="Refractive index of the water (air is 1.0)"),
+    Spec("roughness", float, 0.2, 0.0, 1.0, lo_open=True, doc="Beckmann RMS slope m of the sun highlight"),
+    Spec("ks", float, math.pi / 4.0, 0.0, 10.0, doc="Specular reflectance k_s of Eq. 5 (pi/4: normalised lobe)"),
+    Spec("water_color", tuple, (0.02, 0.12, 0.16), length=3, doc="Colour the water body scatters back (linear RGB)"),
+    Spec("absorption", tuple, (0.45, 0.07, 0.03), length=3, doc="Absorption per metre, RGB (Beer-Lambert)"),
+    Spec("floor_depth", float, 1000.0, 0.0, 1e6, doc="Depth of a flat sea floor under the surface, metres"),
+    Spec("reflection", bool, True, doc="Reflect sky and scene (Eq. 2)"),
+    Spec("refraction", bool, True, doc="Refract into the water (Eq. 3)"),
+    Spec("specular", bool, True, doc="The sun's Cook-Torrance highlight (Eqs. 5-6)"),
+    Spec("normal_map", bool, True, doc="Detail normal map on top of the geometry normal"),
+    Spec("normal_map_strength", float, 0.6, 0.0, 10.0, doc="Strength of the detail normal map"),
+    Spec("detail_tile", float, 20.0, 0.0, 1e4, lo_open=True, doc="Size of one tile of the detail map, metres"),
+    Spec("detail_size", int, 512, 16, 8192, doc="Pixels per side of the detail normal map"),
+    Spec("foam", bool, True, doc="Foam where the surface folds"),
+)
+SHADING = spec_table(SHADING_SPECS)
+
+
+def check_color(name, value, where=""):
+    """Colours must be finite and non-negative (a negative colour renders NaN or black)."""
+    value = spec_table(SHADING_SPECS)[name].check(value, where)
+    if any(c < 0 for c in value):
+        raise ParameterError(f"{where}{name}: expected non-negative colour components, got {list(value)}")
+    return value
+
+
+def check_shading(values: dict, where=""):
+    out = defaults(SHADING_SPECS)
+    for k, v in values.items():
+        if k not in SHADING:
+            raise ParameterError(f"{where}{k}: unknown shading setting (known: {', '.join(SHADING)})")
+        out[k] = check_color(k, v, where) if SHADING[k].kind is tuple else SHADING[k].check(v, where)
+    return out

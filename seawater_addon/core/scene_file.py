@@ -1,0 +1,138 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Scene files: TOML (read with tomllib) describing camera, sun, sky, sea, shading, render.
+
+Every key is checked against a table; an unknown key or a wrong type is an error that
+names the file, the key and what was expected. Pure Python: no bpy.
+"""
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+from .normalmap import NORMAL_MAP_SPECS
+from .params import SEA_SPECS, ParameterError, SeaParams, Spec, check_shading, defaults, spec_table
+
+ENGINES = ("EEVEE", "CYCLES")
+FORMATS = ("PNG", "EXR")
+
+SECTIONS = {
+    "camera": (
+        Spec("location", tuple, (0.0, -40.0, 6.0), length=3, doc="Camera position, metres"),
+        Spec("look_at", tuple, (0.0, 0.0, 0.0), length=3, doc="Point the camera aims at"),
+        Spec("lens", float, 30.0, 1.0, 5000.0, doc="Focal length in millimetres (36 mm sensor)"),
+        Spec("clip_end", float, 5000.0, 0.0, 1e7, lo_open=True, doc="Far clipping distance, metres"),
+    ),
+    "sun": (
+        Spec("elevation", float, 35.0, -90.0, 90.0, doc="Sun height above the horizon, degrees"),
+        Spec("azimuth", float, 110.0, -360.0, 360.0, doc="Direction to the sun, degrees from +X"),
+        Spec("angle", float, 0.53, 0.0, 180.0, doc="Angular diameter of the sun (soft shadows), degrees"),
+        Spec("strength", float, 4.0, 0.0, 1e5, doc="Sun irradiance, W/m^2 (Blender units)"),
+        Spec("color", tuple, (1.0, 0.96, 0.9), length=3, doc="Sun colour, linear RGB"),
+    ),
+    "sky": (
+        Spec("type", str, "PHYSICAL", choices=("PHYSICAL", "COLOR"), doc="Physical sky or a flat colour"),
+        Spec("strength", float, 0.6, 0.0, 1e4, doc="Sky brightness"),
+        Spec("color", tuple, (0.4, 0.55, 0.8), length=3, doc="Sky colour when type = COLOR"),
+        Spec("air_density", float, 1.0, 0.0, 10.0, doc="Physical sky: air density"),
+        Spec("aerosol_density", float, 1.0, 0.0, 10.0, doc="Physical sky: aerosols (haze)"),
+    ),
+    "render": (
+        Spec("engine", str, "EEVEE", choices=ENGINES, doc="Render engine"),
+        Spec("resolution", tuple, (640.0, 360.0), length=2, doc="Image width and height in pixels"),
+        Spec("samples", int, 16, 1, 65536, doc="Samples per pixel"),
+        Spec("frame_start", int, 1, 0, 1_000_000, doc="First frame"),
+        Spec("frame_end", int, 1, 0, 1_000_000, doc="Last frame"),
+        Spec("fps", int, 24, 1, 240, doc="Frames per second"),
+        Spec("format", str, "PNG", choices=FORMATS, doc="Output image format"),
+    ),
+    "sphere": (
+        Spec("enabled", bool, False, doc="Add a UV sphere shaded with the sphere-disc normal map"),
+        Spec("radius", float, 1.0, 0.0, 1e4, lo_open=True, doc="Sphere radius, metres"),
+        Spec("location", tuple, (0.0, 0.0, 1.0), length=3, doc="Sphere centre"),
+        Spec("color", tuple, (0.8, 0.8, 0.8), length=3, doc="Sphere base colour"),
+        *NORMAL_MAP_SPECS,
+    ),
+}
+SEA_EXTRA = (Spec("enabled", bool, True, doc="Add the sea"),)
+RESOLUTION_MAX = 16384
+
+
+@dataclass(frozen=True)
+class SceneSpec:
+    path: str
+    name: str
+    camera: dict
+    sun: dict
+    sky: dict
+    render: dict
+    sphere: dict
+    sea: SeaParams
+    sea_enabled: bool
+    shading: dict
+
+
+def _section(values, specs, where):
+    table = spec_table(specs)
+    if not isinstance(values, dict):
+        raise ParameterError(f"{where}: expected a table, got {type(values).__name__}")
+    out = defaults(specs)
+    for key, value in values.items():
+        if key not in table:
+            raise ParameterError(f"{where} {key}: unknown key (known: {', '.join(table)})")
+        out[key] = table[key].check(value, f"{where} ")
+    return out
+
+
+def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
+    """Validate a decoded TOML document."""
+    known = {"name", "description", "sea", "shading", *SECTIONS}
+    for key in data:
+        if key not in known:
+            raise ParameterError(f"{path}: {key}: unknown key (known: {', '.join(sorted(known))})")
+    name = data.get("name", Path(path).stem)
+    if not isinstance(name, str) or not name or "/" in name:
+        raise ParameterError(f"{path}: name: expected a non-empty string without '/', got {name!r}")
+    desc = data.get("description", "")
+    if not isinstance(desc, str):
+        raise ParameterError(f"{path}: description: expected a string, got {type(desc).__name__}")
+    sec = {s: _section(data.get(s, {}), specs, f"{path}: [{s}]") for s, specs in SECTIONS.items()}
+    w, h = sec["render"]["resolution"]
+    for label, v in (("width", w), ("height", h)):
+        if v != int(v) or not 1 <= v <= RESOLUTION_MAX:
+            raise ParameterError(
+                f"{path}: [render] resolution: {label} must be an integer 1..{RESOLUTION_MAX}, got {v:g}"
+            )
+    sec["render"]["resolution"] = (int(w), int(h))
+    if sec["render"]["frame_end"] < sec["render"]["frame_start"]:
+        raise ParameterError(f"{path}: [render] frame_end: expected >= frame_start, got {sec['render']['frame_end']}")
+    sea_raw = data.get("sea", {})
+    if not isinstance(sea_raw, dict):
+        raise ParameterError(f"{path}: [sea]: expected a table, got {type(sea_raw).__name__}")
+    sea_raw = dict(sea_raw)
+    extra = _section({k: sea_raw.pop(k) for k in list(sea_raw) if k == "enabled"}, SEA_EXTRA, f"{path}: [sea]")
+    sea = SeaParams.from_mapping(sea_raw, f"{path}: [sea] ")
+    shading_raw = data.get("shading", {})
+    if not isinstance(shading_raw, dict):
+        raise ParameterError(f"{path}: [shading]: expected a table, got {type(shading_raw).__name__}")
+    shading = check_shading(shading_raw, f"{path}: [shading] ")
+    return SceneSpec(path, name, sec["camera"], sec["sun"], sec["sky"], sec["render"], sec["sphere"],
+                     sea, extra["enabled"], shading)
+
+
+def load_scene(path) -> SceneSpec:
+    """Read and validate a scene file; every problem is a ParameterError naming the file."""
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except OSError as e:
+        raise ParameterError(f"{path}: cannot read the scene file ({e.strerror})") from None
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise ParameterError(f"{path}: not a UTF-8 text file") from None
+    except tomllib.TOMLDecodeError as e:
+        raise ParameterError(f"{path}: not valid TOML: {e}") from None
+    return parse_scene(data, str(path))
+
+

@@ -1,0 +1,153 @@
+"""The Geometry Nodes sea against the numpy reference: metres, read from the depsgraph."""
+import bpy
+import numpy as np
+import pytest
+
+from seawater_addon.blender import sea_object
+from seawater_addon.core import waves as W
+from seawater_addon.core.params import ParameterError, SeaParams
+from seawater_addon.nodes import node_groups
+
+
+def reference(params, frame, fps=24):
+    """Displaced positions and fields from numpy, in Blender's grid vertex order."""
+    ws = W.as_stored(W.make_waves(params))
+    xs = W.grid_coordinates(params.size, params.resolution)
+    f = W.evaluate_grid(ws, xs, xs, W.sim_time(params, frame / fps), params.choppiness)
+    X, Y = np.meshgrid(xs, xs, indexing="ij")
+    pos = np.stack([X + f["dx"], Y + f["dy"], f["height"]], -1).reshape(-1, 3)
+    return pos, f
+
+
+def add(scene, **kw):
+    return sea_object.create_sea(scene.collection, SeaParams(**kw))
+
+
+@pytest.mark.parametrize("waves, resolution", [(1, 64), (8, 256), (64, 1024)])
+def test_evaluated_positions_match_numpy(scene, waves, resolution):
+    params = SeaParams(waves=waves, resolution=resolution, size=200.0, choppiness=0.7, seed=waves)
+    obj = sea_object.create_sea(scene.collection, params)
+    scene.frame_set(37)
+    got = sea_object.evaluated_positions(obj)
+    want, f = reference(params, 37)
+    assert got.shape == want.shape
+    assert np.max(np.abs(f["height"])) > 0.05  # a real sea, not a flat plane
+    assert np.max(np.abs(got - want)) < 1e-4
+
+
+def test_the_sea_moves_with_the_timeline(scene):
+    obj = add(scene, waves=16, resolution=32)
+    scene.frame_set(1)
+    a = sea_object.evaluated_positions(obj)
+    scene.frame_set(49)
+    b = sea_object.evaluated_positions(obj)
+    assert np.max(np.abs(a[:, 2] - b[:, 2])) > 0.1
+    assert np.max(np.abs(b - reference(sea_object.params_of(obj), 49)[0])) < 1e-4
+
+
+def test_looping_sea_repeats_after_its_period(scene):
+    obj = add(scene, waves=16, resolution=32, loop_period=10.0)
+    scene.frame_set(5)
+    a = sea_object.evaluated_positions(obj)
+    scene.frame_set(5 + 240)  # 10 s at 24 fps
+    b = sea_object.evaluated_positions(obj)
+    assert np.max(np.abs(a - b)) < 1e-4
+
+
+def test_tiled_sea_matches_at_opposite_edges(scene):
+    obj = add(scene, waves=32, resolution=65, size=100.0, max_wavelength=100.0, tile=True)
+    scene.frame_set(13)
+    z = sea_object.evaluated_positions(obj)[:, 2].reshape(65, 65)
+    assert np.max(np.abs(z[0] - z[-1])) < 1e-4 and np.max(np.abs(z[:, 0] - z[:, -1])) < 1e-4
+    assert np.std(z) > 0.05
+
+
+def test_foam_appears_exactly_where_the_jacobian_folds(scene):
+    params = SeaParams(waves=32, resolution=128, size=120.0, choppiness=2.5, wind_speed=14.0, seed=3)
+    obj = sea_object.create_sea(scene.collection, params)
+    scene.frame_set(20)
+    foam = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM)
+    _pos, f = reference(params, 20)
+    J = W.jacobian(f).ravel()
+    want = node_groups.waves.foam_amount(J, params.foam_threshold, params.foam_softness)
+    assert 0.001 < np.mean(J < params.foam_threshold) < 0.5
+    assert np.max(np.abs(foam - want)) < 1e-3
+    clear = np.abs(J - params.foam_threshold) > 1e-3
+    assert np.array_equal((foam > 0)[clear], (J < params.foam_threshold)[clear])
+
+
+def test_height_attribute_and_uvs_for_the_shader(scene):
+    obj = add(scene, waves=8, resolution=16)
+    h = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_HEIGHT)
+    z = sea_object.evaluated_positions(obj)[:, 2]
+    assert np.allclose(h, z, atol=1e-6)
+    ev = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    assert node_groups.sea.UV_MAP in ev.data.uv_layers
+
+
+def test_editing_a_setting_updates_the_sea_in_place(scene):
+    obj = add(scene, waves=8, resolution=32)
+    groups = sorted(g.name for g in bpy.data.node_groups)
+    objects = len(bpy.data.objects)
+    before = sea_object.evaluated_positions(obj)
+    obj.seawater.wind_speed = 15.0
+    obj.seawater.resolution = 40
+    after = sea_object.evaluated_positions(obj)
+    assert after.shape == (40 * 40, 3)
+    assert np.max(np.abs(after - reference(sea_object.params_of(obj), 1)[0])) < 1e-4
+    assert np.max(np.abs(after[:, 2])) > np.max(np.abs(before[:, 2]))
+    assert sorted(g.name for g in bpy.data.node_groups) == groups
+    assert len(bpy.data.objects) == objects
+
+
+def test_two_seas_keep_independent_settings(scene):
+    a = add(scene, waves=8, resolution=16, seed=1)
+    b = add(scene, waves=8, resolution=16, seed=2)
+    za = sea_object.evaluated_positions(a)[:, 2].copy()
+    b.seawater.wind_speed = 20.0
+    assert a.seawater.wind_speed == 8.0
+    assert np.array_equal(sea_object.evaluated_positions(a)[:, 2], za)
+    assert not np.allclose(sea_object.evaluated_positions(b)[:, 2], za)
+
+
+def test_a_bad_combination_is_reported_and_the_last_sea_kept(scene):
+    obj = add(scene, waves=8, resolution=16)
+    before = sea_object.evaluated_positions(obj)
+    obj.seawater.min_wavelength = 500.0  # above max_wavelength
+    assert obj.seawater.error.startswith("min_wavelength")
+    assert np.array_equal(sea_object.evaluated_positions(obj), before)
+
+
+def counts():
+    return len(bpy.data.objects), len(bpy.data.meshes)
+
+
+def test_a_grid_too_big_for_memory_is_refused_before_anything_exists(scene, monkeypatch):
+    from seawater_addon.core import params
+
+    monkeypatch.setattr(params, "available_memory", lambda: 50 * 2**20)
+    before = counts()
+    with pytest.raises(ParameterError, match="resolution: a 1024x1024 grid needs"):
+        sea_object.create_sea(scene.collection, SeaParams(resolution=1024))
+    # In background mode an operator's error report surfaces as RuntimeError.
+    with pytest.raises(RuntimeError, match="resolution: a 1024x1024 grid needs about 160 MiB, more than the 50 MiB"):
+        bpy.ops.seawater.add_sea(resolution=1024)
+    assert counts() == before
+
+
+def test_a_failure_half_way_leaves_no_half_built_sea(scene, monkeypatch):
+    def broken(obj, params):
+        raise RuntimeError("disk on fire")
+
+    monkeypatch.setattr(sea_object, "apply_params", broken)
+    before = counts()
+    with pytest.raises(RuntimeError, match="disk on fire"):
+        sea_object.create_sea(scene.collection, SeaParams(resolution=8))
+    assert counts() == before
+
+
+def test_add_sea_operator_and_undo_safe_defaults(scene):
+    assert bpy.ops.seawater.add_sea(resolution=32, waves=4) == {"FINISHED"}
+    obj = bpy.context.active_object
+    assert sea_object.is_sea(obj) and obj.seawater.resolution == 32
+    assert obj.active_material is not None and obj.active_material.node_tree.nodes.get("SeaWater Surface")

@@ -1,0 +1,32 @@
+"""Frame ranges and render-farm chunks."""
+import pytest
+
+from seawater_addon.core import frames as F
+from seawater_addon.core.params import ParameterError
+
+
+def test_frame_ranges():
+    assert F.parse_frames("7") == (7, 7)
+    assert F.parse_frames("1-250") == (1, 250)
+    for bad in ("", "a-b", "5-2", "-3", "1-2-3"):
+        with pytest.raises(ParameterError, match="--frames"):
+            F.parse_frames(bad)
+
+
+def test_chunks_cover_every_frame_once():
+    for n in (1, 3, 7, 10, 13):
+        parts = [F.chunk_frames(1, 10, (i, n)) for i in range(1, n + 1)]
+        flat = [f for p in parts for f in p]
+        assert flat == list(range(1, 11))
+        assert max(map(len, parts)) - min(map(len, parts)) <= 1
+    with pytest.raises(ParameterError, match="--chunk"):
+        F.parse_chunk("4/3")
+
+
+def test_resolution_and_names(tmp_path):
+    assert F.parse_resolution("640x360") == (640, 360)
+    with pytest.raises(ParameterError, match="--resolution"):
+        F.parse_resolution("640")
+    p = F.frame_path(tmp_path, "default", "EEVEE", 3)
+    assert p.name == "default_eevee_0003.png"
+    assert F.partial_path(p).name == ".default_eevee_0003.partial.png"

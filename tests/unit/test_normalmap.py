@@ -1,0 +1,100 @@
+"""The paper's sphere-disc normal map (TexGenSphereNormalMap) and the sea-detail maps."""
+import math
+
+import numpy as np
+import pytest
+
+from seawater_addon.core import normalmap as NM
+from seawater_addon.core import waves as W
+from seawater_addon.core.params import ParameterError, SeaParams
+
+
+def world_normal(gen, u, v):
+    """Decode the map at (u, v) back to object space through the sphere's tangent frame."""
+    ts = NM.decode(np.array(gen.get_color(u, v)))
+    N, T, B = NM.sphere_frame(u, v)
+    return ts[0] * T + ts[1] * B + ts[2] * N
+
+
+def test_image_equals_get_color_at_every_texel_centre():
+    gen = NM.TexGenSphereNormalMap(4, 0.25)
+    img = gen.image(24, 16)
+    assert img.shape == (16, 24, 3) and img.dtype == np.float32
+    for row in range(16):
+        for col in range(24):
+            u, v = (col + 0.5) / 24, (16 - row - 0.5) / 16
+            assert np.allclose(img[row, col], gen.get_color(u, v), atol=1e-6)
+
+
+def test_inside_a_disc_the_normal_is_the_sphere_normal_at_the_disc_centre():
+    gen = NM.TexGenSphereNormalMap(10, 0.5)
+    cu, cv = 0.35, 0.45  # a cell centre: (3 + 0.5) / 10, (4 + 0.5) / 10
+    Nc = NM.sphere_frame(cu, cv)[0]
+    for du, dv in [(0.0, 0.0), (0.03, 0.0), (-0.02, 0.03), (0.0, -0.045)]:
+        assert np.allclose(world_normal(gen, cu + du, cv + dv), Nc, atol=1e-9)
+    assert np.allclose(gen.get_color(cu, cv), (0.5, 0.5, 1.0))
+
+
+def test_outside_the_discs_the_normal_is_the_smooth_sphere_normal():
+    gen = NM.TexGenSphereNormalMap(4, 0.25)
+    u, v = 0.01, 0.49  # a cell corner region: distance 0.9 cells from the centre
+    assert gen.get_color(u, v) == (0.5, 0.5, 1.0)
+    assert np.allclose(world_normal(gen, u, v), NM.sphere_frame(u, v)[0])
+
+
+def test_bump_radius_one_covers_every_cell_with_a_flat_facet():
+    img = NM.TexGenSphereNormalMap(8, 1.0).image(64)
+    flat = np.all(np.abs(img - [0.5, 0.5, 1.0]) < 1e-6, axis=-1)
+    # only the texels at the very disc centres stay (0, 0, 1); the rest are tilted facets
+    assert flat.mean() < 0.05
+    tangent_discs = NM.TexGenSphereNormalMap(8, 0.5).image(64)
+    covered = ~np.all(np.abs(tangent_discs - [0.5, 0.5, 1.0]) < 1e-6, axis=-1)
+    assert covered.mean() == pytest.approx(math.pi / 4, abs=0.05)  # pi r^2 of a unit cell
+
+
+def test_sphere_frame_is_orthonormal_and_right_handed():
+    u, v = np.meshgrid(np.linspace(0.05, 0.95, 7), np.linspace(0.1, 0.9, 5))
+    N, T, B = NM.sphere_frame(u, v)
+    assert np.allclose(np.cross(T, B), N)
+    assert np.allclose(np.sum(N * T, -1), 0) and np.allclose(np.linalg.norm(B, axis=-1), 1)
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [({"resolution": 0}, "resolution"), ({"bump_radius": 0.0}, "bump_radius"), ({"bump_radius": -1.0}, "bump_radius")],
+)
+def test_bad_generator_settings_name_the_parameter(kwargs, name):
+    with pytest.raises(ParameterError, match=f"^{name}"):
+        NM.TexGenSphereNormalMap(**kwargs)
+
+
+@pytest.mark.parametrize("size", [0, -3, NM.IMAGE_SIZE_MAX + 1])
+def test_bad_image_sizes_are_refused(size):
+    with pytest.raises(ParameterError, match="width size"):
+        NM.TexGenSphereNormalMap().image(size, 8)
+
+
+def detail(size=256, tile=20.0, k_min=2.0):
+    p = SeaParams(wind_speed=10.0)
+    return NM.detail_normal_map(size, tile, lambda w: W.spectrum(p, w), k_min, 0.0, p.spreading, 1, p.depth), p
+
+
+def test_detail_map_slopes_have_the_spectrum_mean_square_slope():
+    img, p = detail()
+    n = NM.decode(img)
+    sx, sy = -n[..., 0] / n[..., 2], -n[..., 1] / n[..., 2]
+    mss = np.mean(sx**2 + sy**2)
+    # mean square slope of the waves the map holds: int k^2 S(omega) domega over its band
+    k_hi = math.pi * 256 / 20.0
+    w = np.geomspace(W.omega_of_k(2.0, p.depth), W.omega_of_k(k_hi, p.depth), 4000)
+    expected = np.trapz(W.k_of_omega(w, p.depth) ** 2 * W.spectrum(p, w), w)
+    assert mss == pytest.approx(expected, rel=0.15)
+
+
+def test_detail_map_tiles_seamlessly():
+    img, _ = detail()
+    seam = np.abs(img[:, 0] - img[:, -1]).mean()
+    interior = np.abs(img[:, 100] - img[:, 101]).mean()
+    assert seam < 2.0 * interior
+    seam_v = np.abs(img[0] - img[-1]).mean()
+    assert seam_v < 2.0 * np.abs(img[100] - img[101]).mean()

@@ -1,0 +1,106 @@
+"""The light model (Eqs. 2-6) against values derived by hand and physical constants."""
+import math
+
+import numpy as np
+import pytest
+
+from seawater_addon.nodes import node_groups
+
+O = node_groups.optics
+WATER = 1.333
+
+
+def unit(deg_from_normal, below=False):
+    """Incident direction in the xz-plane making the given angle with the surface normal +z."""
+    a = math.radians(deg_from_normal)
+    return np.array([math.sin(a), 0.0, math.cos(a) if below else -math.cos(a)])
+
+
+def angle(u, v):
+    return math.degrees(math.acos(np.clip(np.dot(u, v) / np.linalg.norm(u) / np.linalg.norm(v), -1, 1)))
+
+
+def test_fresnel_at_normal_incidence_is_f0_of_water():
+    # ((1 - 1.333) / (1 + 1.333))^2 = 0.02036
+    F, f0 = O.fresnel(1.0, 1.0, WATER)
+    assert f0 == pytest.approx(0.0204, abs=5e-5)
+    assert F == pytest.approx(f0)
+
+
+def test_fresnel_goes_to_one_at_grazing_and_rises_monotonically():
+    cos = np.linspace(1.0, 0.0, 101)
+    F, _ = O.fresnel(cos, 1.0, WATER)
+    assert F[-1] == pytest.approx(1.0)
+    assert np.all(np.diff(F) >= 0)
+
+
+@pytest.mark.parametrize("m", [0.1, 0.3, 0.6])
+def test_beckmann_peak_and_normalisation(m):
+    assert O.beckmann(1.0, m) == pytest.approx(1.0 / (math.pi * m * m))
+    # int D(a) cos(a) d(omega) over the hemisphere = 2 pi int D cos sin da = 1
+    a = np.linspace(0.0, math.pi / 2 - 1e-6, 200001)
+    integral = 2 * math.pi * np.trapz(O.beckmann(np.cos(a), m) * np.cos(a) * np.sin(a), a)
+    assert integral == pytest.approx(1.0, abs=2e-3)
+
+
+def test_beckmann_uses_the_slope_exponent_not_a_wavelength():
+    # D(45 deg) = exp(-tan^2 45 / m^2) / (pi m^2 cos^4 45) = exp(-1/m^2) * 4 / (pi m^2)
+    m = 0.5
+    assert O.beckmann(math.cos(math.pi / 4), m) == pytest.approx(math.exp(-4.0) * 4 / (math.pi * 0.25))
+
+
+def test_reflection_of_a_45_degree_ray():
+    I = unit(45.0)
+    R = O.reflect(I, np.array([0.0, 0.0, 1.0]))
+    assert np.allclose(R, [math.sqrt(0.5), 0.0, math.sqrt(0.5)])
+
+
+def test_refraction_of_a_45_degree_ray_obeys_snell():
+    N = np.array([0.0, 0.0, 1.0])
+    T, tir = O.refract(unit(45.0), N, 1.0, WATER)
+    assert tir == 0.0
+    assert angle(T, -N) == pytest.approx(32.04, abs=0.01)  # asin(sin 45 / 1.333)
+    assert np.linalg.norm(T) == pytest.approx(1.0)
+
+
+def test_total_internal_reflection_beyond_48_6_degrees_from_below():
+    N = np.array([0.0, 0.0, 1.0])
+    critical = math.degrees(math.asin(1.0 / WATER))
+    assert critical == pytest.approx(48.6, abs=0.05)
+    T, tir = O.refract(unit(48.0, below=True), N, 1.0, WATER)
+    assert tir == 0.0 and T[2] > 0  # leaves the water upwards
+    assert angle(T, N) == pytest.approx(math.degrees(math.asin(WATER * math.sin(math.radians(48.0)))), abs=0.01)
+    T, tir = O.refract(unit(49.0, below=True), N, 1.0, WATER)
+    assert tir == 1.0 and T[2] < 0  # reflected back down
+    assert np.allclose(T, O.reflect(unit(49.0, below=True), -N))
+
+
+def test_geometric_attenuation_is_one_when_nothing_is_masked():
+    assert O.geometric_attenuation(1.0, 1.0, 1.0, 1.0) == 1.0
+    # grazing view: 2 NH NV / VH < 1 masks the facets
+    assert O.geometric_attenuation(0.9, 0.1, 0.9, 0.5) == pytest.approx(2 * 0.9 * 0.1 / 0.5)
+
+
+def test_cook_torrance_at_the_mirror_direction():
+    # N = V = L: H = N, F = F0, D = 1/(pi m^2), G = 1, so Eq. 5 is ks F0 / pi / (pi m^2) * E.
+    n = np.array([0.0, 0.0, 1.0])
+    m, ks, E = 0.3, math.pi / 4, 2.5
+    spec, F, D, G = O.cook_torrance(n, n, n, m, 1.0, WATER, ks, E)
+    f0 = ((1 - WATER) / (1 + WATER)) ** 2
+    assert spec == pytest.approx(ks * f0 / math.pi / (math.pi * m * m) * E)
+    assert (F, G) == (pytest.approx(f0), 1.0)
+
+
+def test_cook_torrance_is_dark_when_the_light_is_below_the_surface():
+    n = np.array([0.0, 0.0, 1.0])
+    spec, *_ = O.cook_torrance(n, unit(30.0) * -1, np.array([0.0, 0.6, -0.8]), 0.3, 1.0, WATER, 1.0, 1.0)
+    assert spec == 0.0
+
+
+def test_formulas_evaluate_on_arrays():
+    rng = np.random.default_rng(0)
+    N = O.normalize(rng.normal(size=(100, 3)) * [0.2, 0.2, 1] + [0, 0, 3])
+    V = O.normalize(rng.normal(size=(100, 3)) + [0, 0, 2])
+    L = np.broadcast_to(O.normalize(np.array([0.3, 0.2, 1.0])), (100, 3))
+    spec, F, D, G = O.cook_torrance(N, V, L, 0.2, 1.0, WATER, 1.0, 1.0)
+    assert spec.shape == (100,) and np.all(np.isfinite(spec)) and np.all(spec >= 0)

@@ -1,0 +1,60 @@
+"""Scene files: every key checked, every error names the file, the key and the type."""
+from pathlib import Path
+
+import pytest
+
+from seawater_addon.core.params import ParameterError
+from seawater_addon.core.scene_file import load_scene, parse_scene
+
+SAMPLES = sorted((Path(__file__).parents[2] / "sample_scenes").glob("*.toml"))
+
+
+@pytest.mark.parametrize("path", SAMPLES, ids=[p.stem for p in SAMPLES])
+def test_every_sample_scene_loads(path):
+    spec = load_scene(path)
+    assert spec.name and spec.render["resolution"][0] >= 16
+
+
+def test_defaults_fill_missing_sections():
+    spec = parse_scene({}, "empty.toml")
+    assert spec.name == "empty" and spec.sea.size == 200.0 and spec.render["engine"] == "EEVEE"
+    assert spec.shading["ior"] == pytest.approx(1.333)
+
+
+@pytest.mark.parametrize(
+    "doc, message",
+    [
+        ({"sea": {"wind_sped": 3.0}}, "f.toml: [sea] wind_sped: unknown sea setting"),
+        ({"sea": {"wind_speed": "fast"}}, "f.toml: [sea] wind_speed: expected a number >= 0 and <= 60, got str 'fast'"),
+        ({"sea": {"resolution": 1.5}}, "f.toml: [sea] resolution: expected an integer"),
+        ({"camera": {"lens": -3}}, "f.toml: [camera] lens: expected a number >= 1"),
+        ({"camera": {"location": [1, 2]}}, "f.toml: [camera] location: expected a list of 3 numbers"),
+        ({"render": {"engine": "LUXCORE"}}, "f.toml: [render] engine: expected one of 'EEVEE', 'CYCLES'"),
+        ({"render": {"resolution": [0, 10]}}, "f.toml: [render] resolution: width must be an integer"),
+        ({"render": {"samples": True}}, "f.toml: [render] samples: expected an integer"),
+        ({"sun": {"angle": float("inf")}}, "f.toml: [sun] angle: expected a number"),
+        ({"shading": {"ior": 0.5}}, "f.toml: [shading] ior: expected a number >= 1"),
+        ({"shading": {"water_color": [0.1, -0.2, 0.3]}}, "f.toml: [shading] water_color: expected non-negative"),
+        ({"shading": {"roughness": 0.0}}, "f.toml: [shading] roughness: expected a number > 0"),
+        ({"sea": 3}, "f.toml: [sea]: expected a table, got int"),
+        ({"lights": {}}, "f.toml: lights: unknown key"),
+        ({"render": {"frame_start": 5, "frame_end": 2}}, "f.toml: [render] frame_end: expected >= frame_start"),
+    ],
+)
+def test_bad_keys_and_values_are_named(doc, message):
+    with pytest.raises(ParameterError) as e:
+        parse_scene(doc, "f.toml")
+    assert str(e.value).startswith(message), str(e.value)
+
+
+def test_unreadable_and_malformed_files(tmp_path):
+    with pytest.raises(ParameterError, match="cannot read the scene file"):
+        load_scene(tmp_path / "missing.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[sea\nsize = 3\n")
+    with pytest.raises(ParameterError, match="bad.toml: not valid TOML"):
+        load_scene(bad)
+    binary = tmp_path / "bin.toml"
+    binary.write_bytes(b"\xff\xfe\x00")
+    with pytest.raises(ParameterError, match="not a UTF-8 text file"):
+        load_scene(binary)
