@@ -117,6 +117,7 @@ def cmd_render(args):
         scene = scene_build.build_scene(spec)
     except ParameterError as e:
         return _fail(str(e))
+    session.make_current(scene)
     if args.save_blend:
         session.save_blend(scene, args.save_blend)
         print(f"saved {args.save_blend}")

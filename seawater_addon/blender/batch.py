@@ -39,6 +39,8 @@ def render_frames(scene, frames, out_dir, name, engine, fmt="PNG", overwrite=Fal
 
     A failing frame is reported and the batch goes on, so finished frames are never lost.
     """
+    if scene != bpy.context.scene:
+        raise ValueError(f"scene {scene.name!r} must be the context scene to render frames (see session.make_current)")
     out_dir = Path(out_dir)
     result = BatchResult()
     n = len(frames)

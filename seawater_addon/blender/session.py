@@ -17,6 +17,18 @@ def start(register=True):
         _registered = True
 
 
+def make_current(scene):
+    """Make ``scene`` the context scene by removing the others (a batch process owns its data).
+
+    Blender renders animation frames at the context scene's frame even when asked to render
+    another scene, so a batch render needs its scene to be the current one.
+    """
+    for other in list(bpy.data.scenes):
+        if other != scene:
+            bpy.data.scenes.remove(other)
+    assert bpy.context.scene == scene
+
+
 def save_blend(scene, path):
     """Write ``scene`` and everything it uses to a .blend that renders without the add-on."""
     for img in bpy.data.images:

@@ -16,6 +16,7 @@ def uv_sphere_mesh(name, radius=1.0):
     me = bpy.data.meshes.new(name)
     bm = bmesh.new()
     try:
+        bm.loops.layers.uv.new("UVMap")  # calc_uvs fills the active UV layer
         bmesh.ops.create_uvsphere(bm, u_segments=SEGMENTS, v_segments=RINGS, radius=radius, calc_uvs=True)
         for f in bm.faces:
             f.smooth = True

@@ -1,0 +1,52 @@
+"""Run in a fresh process: install the built zip into an isolated user folder and check it.
+
+BLENDER_USER_RESOURCES must point at a temporary folder before bpy is imported, so this runs
+as its own interpreter (see test_extension_install.py). Prints one JSON line of findings.
+"""
+import json
+import sys
+
+import bpy
+
+zip_path = sys.argv[1]
+out = {}
+
+
+def _pointer(cls):
+    prop = cls.bl_rna.properties.get("seawater")
+    return prop.fixed_type.identifier if prop is not None else None
+
+
+def snapshot():
+    return {
+        "operators": sorted(n for n in dir(bpy.ops.seawater) if not n.startswith("_")),
+        "classes": sorted(c for c in dir(bpy.types) if c.startswith("SEAWATER_")),
+        "object_prop": _pointer(bpy.types.Object),
+        "scene_prop": _pointer(bpy.types.Scene),
+        "handlers": sum(len(h) for h in (bpy.app.handlers.frame_change_post, bpy.app.handlers.load_post,
+                                        bpy.app.handlers.depsgraph_update_post, bpy.app.handlers.save_pre)),
+        "timers": bpy.app.timers.is_registered,
+    }
+
+
+out["baseline"] = snapshot()
+out["baseline"].pop("timers")
+bpy.ops.extensions.package_install_files(filepath=zip_path, repo="user_default", enable_on_install=True)
+import addon_utils  # noqa: E402
+
+module = "bl_ext.user_default.seawater"
+out["enabled"] = addon_utils.check(module)[1]
+out["installed"] = snapshot()
+out["installed"].pop("timers")
+# The installed copy builds its node groups from its own node_groups package.
+bpy.ops.seawater.add_sea(resolution=16, waves=4)
+out["node_groups"] = sorted(g.name for g in bpy.data.node_groups if g.name.startswith("SeaWater"))
+out["node_groups_module"] = sys.modules[module + ".seawater_addon.nodes"].node_groups.__name__
+out["sea_vertices"] = len(bpy.context.active_object.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)
+addon_utils.disable(module)
+out["disabled"] = snapshot()
+out["disabled"].pop("timers")
+addon_utils.enable(module)
+out["reenabled"] = snapshot()
+out["reenabled"].pop("timers")
+print("RESULT " + json.dumps(out))

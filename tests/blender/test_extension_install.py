@@ -1,0 +1,56 @@
+"""The built zip validates, installs into an isolated user folder, enables, and cleans up."""
+import json
+import os
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.slow
+
+SHIPPED_TOP = {"__init__.py", "blender_manifest.toml", "LICENSE", "seawater_addon", "node_groups"}
+
+
+@pytest.fixture(scope="module")
+def built_zip(tmp_path_factory, root):
+    import bpy
+
+    scripts = Path(bpy.utils.resource_path("LOCAL")) / "scripts"
+    cli = scripts / "addons_core" / "bl_pkg" / "cli" / "blender_ext.py"
+    tags = scripts / "modules" / "_bpy_internal" / "extensions" / "tags.py"
+    out = tmp_path_factory.mktemp("dist")
+    for cmd in (["validate", str(root)], ["build", "--source-dir", str(root), "--output-dir", str(out)]):
+        r = subprocess.run([sys.executable, str(cli), *cmd, "--valid-tags", str(tags)], capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + r.stderr
+    (zip_path,) = out.glob("seawater-*.zip")
+    return zip_path
+
+
+def test_zip_holds_the_addon_and_node_groups_only(built_zip):
+    names = zipfile.ZipFile(built_zip).namelist()
+    assert {n.split("/")[0] for n in names} == SHIPPED_TOP
+    assert "node_groups/optics.py" in names and "seawater_addon/core/waves.py" in names
+    assert not any("__pycache__" in n or n.startswith("tests") for n in names)
+
+
+def test_install_enable_disable_reenable(built_zip, tmp_path, root):
+    env = {**os.environ, "BLENDER_USER_RESOURCES": str(tmp_path / "user")}
+    r = subprocess.run([sys.executable, str(root / "tests" / "blender" / "install_check.py"), str(built_zip)],
+                       capture_output=True, text=True, env=env, cwd=tmp_path, timeout=300)
+    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
+    assert line, r.stdout[-3000:] + r.stderr[-3000:]
+    res = json.loads(line[len("RESULT "):])
+    assert res["enabled"]
+    inst = res["installed"]
+    assert {"add_sea", "generate_normal_map", "update_sea"} <= set(inst["operators"])
+    assert {"SEAWATER_PT_main", "SEAWATER_PT_sea", "SEAWATER_PT_shading", "SEAWATER_OT_add_sea"} <= set(inst["classes"])
+    assert (inst["object_prop"], inst["scene_prop"]) == ("SEAWATER_PG_sea", "SEAWATER_PG_scene")
+    # the installed copy found its node groups, as a sibling package inside the extension
+    assert res["node_groups_module"] == "bl_ext.user_default.seawater.node_groups"
+    assert {"SeaWater Sea", "SeaWater Surface", "SeaWater Fresnel", "SeaWater Beckmann"} <= set(res["node_groups"])
+    assert res["sea_vertices"] == 16 * 16
+    # disabling leaves nothing behind; re-enabling restores everything
+    assert res["disabled"] == res["baseline"]
+    assert res["reenabled"] == inst

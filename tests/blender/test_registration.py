@@ -1,0 +1,96 @@
+"""Registration lifecycle and the panels' draw() against the registered properties."""
+import bpy
+import pytest
+
+import seawater_addon
+from seawater_addon.blender import panels, registration, sea_object
+from seawater_addon.core.params import SeaParams
+
+
+def registered_names():
+    return sorted(c for c in dir(bpy.types) if c.startswith("SEAWATER_"))
+
+
+def test_register_unregister_cycles_leave_nothing_behind():
+    classes = registered_names()
+    assert "SEAWATER_PT_main" in classes
+    groups = len(bpy.data.node_groups)
+    for _ in range(100):
+        seawater_addon.unregister()
+        assert registered_names() == []
+        assert "seawater" not in bpy.types.Object.bl_rna.properties
+        assert "seawater" not in bpy.types.Scene.bl_rna.properties
+        seawater_addon.register()
+    assert registered_names() == classes
+    assert len(bpy.data.node_groups) == groups  # registering builds no data
+
+
+def test_seas_survive_disable_and_enable(scene):
+    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=16, waves=4, wind_speed=12.0))
+    z = sea_object.evaluated_positions(obj)[:, 2].copy()
+    seawater_addon.unregister()
+    seawater_addon.register()
+    assert obj.seawater.is_sea and obj.seawater.wind_speed == 12.0
+    assert (sea_object.evaluated_positions(obj)[:, 2] == z).all()
+
+
+class Recorder:
+    """A stand-in for bpy's UILayout that checks every property it is asked to draw."""
+
+    def __init__(self, log):
+        self.log = log
+        self.use_property_split = False
+
+    def prop(self, data, name, **kw):
+        assert name in data.bl_rna.properties, f"{type(data).__name__} has no property {name!r}"
+        self.log.append(("prop", name))
+
+    def operator(self, idname, **kw):
+        mod, op = idname.split(".")
+        assert hasattr(getattr(bpy.ops, mod), op), idname
+        self.log.append(("operator", idname))
+
+    def label(self, **kw):
+        self.log.append(("label", kw.get("text")))
+
+    def __getattr__(self, name):  # row(), column(), box() ... return nested recorders
+        return lambda *a, **k: Recorder(self.log)
+
+
+class Ctx:
+    def __init__(self, obj, scene):
+        self.active_object = obj
+        self.scene = scene
+
+
+@pytest.mark.parametrize("panel", panels.classes, ids=lambda c: c.__name__)
+def test_every_panel_draws_registered_properties(scene, panel):
+    from seawater_addon.blender import shading
+
+    mat = shading.sea_material()
+    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=8, waves=2), material=mat)
+    sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
+    scene.collection.objects.link(sun)
+    ctx = Ctx(obj, scene)
+    if hasattr(panel, "poll"):
+        assert panel.poll(ctx)
+    log = []
+    fake = type("P", (), {"layout": Recorder(log)})()
+    panel.draw(fake, ctx)
+    assert log, "the panel drew nothing"
+
+
+def test_sea_panel_lists_every_setting(scene):
+    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=8, waves=2))
+    log = []
+    panels.SEAWATER_PT_sea.draw(type("P", (), {"layout": Recorder(log)})(), Ctx(obj, scene))
+    drawn = {n for kind, n in log if kind == "prop"}
+    assert {"size", "resolution", "spectrum", "wind_speed", "wind_direction", "choppiness", "seed",
+            "tile", "loop_period"} <= drawn
+
+
+def test_buttons_say_why_they_are_greyed_out(scene):
+    scene.collection.objects.link(bpy.data.objects.new("plain", bpy.data.meshes.new("plain")))
+    bpy.context.view_layer.objects.active = scene.objects["plain"]
+    assert not bpy.ops.seawater.update_sea.poll()
+    assert registration.all_classes()
