@@ -9,6 +9,7 @@ CACHE  ?= $(HOME)/.cache/seawater
 
 # Mesa's shader cache turns a 27 s first EEVEE render into 3.5 s: keep it across runs.
 export MESA_SHADER_CACHE_DIR ?= $(CACHE)/mesa
+$(shell mkdir -p $(MESA_SHADER_CACHE_DIR))
 export PIP_CACHE_DIR ?= $(CACHE)/pip
 export PYTHONUNBUFFERED := 1
 

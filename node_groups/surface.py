@@ -7,7 +7,7 @@
   reflections in EEVEE, weighted by the Schlick Fresnel term (Eq. 4) at N . V.
 * Refraction (Eq. 3): a Refraction BSDF through the surface, attenuated by Beer-Lambert
   absorption along the refracted ray down to the floor (``Floor Depth``), plus the light the
-  water body scatters back (``Water Color``) where it is not transmitted.
+  water body scatters back where it is not transmitted: a diffuse lobe of albedo ``Water Color``.
 * Specular (Eqs. 5-6): the Cook-Torrance lobe with a Beckmann distribution, evaluated for the
   sun's actual direction (``Sun Direction``, driven from the sun object) and added as
   emission; the sun lamp itself is kept out of glossy rays so the highlight is counted once.
@@ -20,7 +20,7 @@ from .expr import Sock, dot, equal, greater, maximum, normalize, scale, splat, v
 from .groups import add_interface, get_or_create_tree
 
 NAME = "SeaWater Surface"
-VERSION = 1
+VERSION = 2
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9}
@@ -108,13 +108,15 @@ def _build(tree):
     refraction = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
     refraction.distribution = "SHARP" if "SHARP" in _enum(refraction, "distribution") else "GGX"
     b.link(transmittance.socket, refraction.inputs["Color"])
-    body = _shader(b, "ShaderNodeEmission", d, Strength=1.0)
+    # Light scattered back by the water body: a Lambertian lobe whose albedo is the water
+    # colour, lit by sun and sky like everything else (so it scales with the light).
+    body = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=N_geo)
     b.link((_color(b, inp("Water Color", True)) * deep).socket, body.inputs["Color"])
     # transmitted = refraction (if on) + scattered body colour
     refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
     add_body = _shader(b, "ShaderNodeAddShader", d + 2)
-    _pair(b, add_body, refraction.outputs["BSDF"], body.outputs["Emission"])
-    _pair(b, refr_mix, body.outputs["Emission"], add_body.outputs["Shader"])
+    _pair(b, add_body, refraction.outputs["BSDF"], body.outputs["BSDF"])
+    _pair(b, refr_mix, body.outputs["BSDF"], add_body.outputs["Shader"])
     fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=refl_w)
     _pair(b, fres, refr_mix.outputs["Shader"], glossy.outputs["BSDF"])
 

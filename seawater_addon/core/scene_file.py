@@ -32,7 +32,7 @@ SECTIONS = {
     ),
     "sky": (
         Spec("type", str, "PHYSICAL", choices=("PHYSICAL", "COLOR"), doc="Physical sky or a flat colour"),
-        Spec("strength", float, 0.6, 0.0, 1e4, doc="Sky brightness"),
+        Spec("strength", float, 0.05, 0.0, 1e4, doc="Sky brightness (0.05 balances a physical sky against a 4 W/m^2 sun)"),
         Spec("color", tuple, (0.4, 0.55, 0.8), length=3, doc="Sky colour when type = COLOR"),
         Spec("air_density", float, 1.0, 0.0, 10.0, doc="Physical sky: air density"),
         Spec("aerosol_density", float, 1.0, 0.0, 10.0, doc="Physical sky: aerosols (haze)"),
