@@ -39,6 +39,7 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
         s = context.active_object.seawater
         if s.error:
             layout.label(text=s.error, icon="ERROR")
+        layout.prop(s, "playback")
         for spec in SEA_SPECS:
             layout.prop(s, spec.name)
         layout.operator("seawater.update_sea", icon="FILE_REFRESH")

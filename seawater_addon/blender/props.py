@@ -43,9 +43,21 @@ def blender_property(spec: P.Spec, update=None):
 def _sea_changed(self, context):
     if self.suspend_updates or not self.is_sea:
         return
-    from . import sea_object
+    from . import fast_playback, sea_object
 
-    sea_object.update_sea(self.id_data)
+    if sea_object.update_sea(self.id_data) and self.playback == "NUMPY":
+        fast_playback.update(self.id_data, context.scene)
+
+
+def _playback_changed(self, context):
+    from . import fast_playback
+
+    if not self.is_sea:
+        return
+    if self.playback == "NUMPY":
+        fast_playback.enable(self.id_data)
+    else:
+        fast_playback.disable(self.id_data)
 
 
 def _annotations(specs, update=None):
@@ -61,6 +73,16 @@ SEAWATER_PG_sea = type(
             "is_sea": bpy.props.BoolProperty(name="Is Sea", default=False, options={"HIDDEN"}),
             "suspend_updates": bpy.props.BoolProperty(default=False, options={"HIDDEN", "SKIP_SAVE"}),
             "error": bpy.props.StringProperty(name="Error", default="", options={"SKIP_SAVE"}),
+            "playback": bpy.props.EnumProperty(
+                name="Playback",
+                description="How the viewport plays the sea (renders always use Geometry Nodes)",
+                items=[
+                    ("NODES", "Geometry Nodes", "Evaluate the waves in nodes: portable, no Python per frame"),
+                    ("NUMPY", "Fast (numpy)", "Write a preview grid from numpy each frame: ~20x faster playback"),
+                ],
+                default="NODES",
+                update=_playback_changed,
+            ),
             **_annotations(P.SEA_SPECS, _sea_changed),
         },
     },

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import bpy
 
-from . import ops_normal_map, ops_sea, panels, props
+from . import fast_playback, ops_normal_map, ops_sea, panels, props
 
 MODULES = (props, ops_sea, ops_normal_map, panels)
 
@@ -17,9 +17,11 @@ def register():
     for cls in all_classes():
         bpy.utils.register_class(cls)
     props.register_pointers()
+    fast_playback.register_handlers()
 
 
 def unregister():
+    fast_playback.unregister_handlers()
     props.unregister_pointers()
     for cls in reversed(all_classes()):
         bpy.utils.unregister_class(cls)

@@ -213,6 +213,19 @@ def make_waves(params: SeaParams) -> WaveSet:
     return WaveSet(amplitude, kx, ky, omega, phase)
 
 
+_CACHE: dict = {}
+
+
+def make_waves_cached(params: SeaParams) -> WaveSet:
+    """make_waves memoised on the (frozen, hashable) settings: per-frame callers reuse it."""
+    ws = _CACHE.get(params)
+    if ws is None:
+        if len(_CACHE) > 64:
+            _CACHE.clear()
+        ws = _CACHE[params] = make_waves(params)
+    return ws
+
+
 # --------------------------------------------------------------------------------------
 # Evaluation
 
@@ -242,43 +255,55 @@ def evaluate_points(waves: WaveSet, x, y, t, chop=0.0, chunk=65536):
     return out
 
 
-def evaluate_grid(waves: WaveSet, xs, ys, t, chop=0.0, dtype=np.float64, fields=FIELDS):
-    """The fast path on a regular grid: the sum over K separates into matrix products.
+_COS_FIELDS = {"height", "jxx", "jyy", "jxy"}
 
-    cos(a + b) = cos a cos b - sin a sin b with a = kx x_i and b = ky y_j + phase - omega t,
-    so every field is (Nx, K) @ (K, Ny). Arrays are indexed [i_x, i_y], which is the vertex
-    order of Blender's grid (index = i_x * Ny + i_y).
+
+def _field_weights(waves: WaveSet, chop):
+    A, kx, ky, k = waves.amplitude, waves.kx, waves.ky, waves.k
+    ux = np.divide(kx, k, out=np.zeros_like(kx), where=k != 0)
+    uy = np.divide(ky, k, out=np.zeros_like(ky), where=k != 0)
+    return {
+        "height": A,
+        "dx": -chop * ux * A,
+        "dy": -chop * uy * A,
+        "gx": -kx * A,
+        "gy": -ky * A,
+        "jxx": -chop * ux * kx * A,
+        "jyy": -chop * uy * ky * A,
+        "jxy": -chop * ux * ky * A,
+    }
+
+
+def evaluate_grid_interleaved(waves: WaveSet, xs, ys, t, chop=0.0, fields=FIELDS, dtype=np.float64):
+    """The fast path on a regular grid: every field from ONE matrix product.
+
+    With a = kx x_i and b = ky y_j + phase - omega t,
+        cos(a + b) = [cos a, sin a] . [cos b, -sin b]   and   sin(a + b) = [cos a, sin a] . [sin b, cos b],
+    so with M = [cos a | sin a] of shape (Nx, 2K), every field is M @ (2K, Ny) and all of them
+    are M @ (2K, Ny * F). The result has shape (Nx, Ny, F) in Blender's vertex order (index
+    = i_x * Ny + i_y); ``fields = ("dx", "dy", "height")`` gives displacement vectors directly.
     """
     xs = np.asarray(xs, np.float64)
     ys = np.asarray(ys, np.float64)
-    A, kx, ky = waves.amplitude, waves.kx, waves.ky
-    k = waves.k
-    ux = np.divide(kx, k, out=np.zeros_like(kx), where=k != 0)
-    uy = np.divide(ky, k, out=np.zeros_like(ky), where=k != 0)
-    a = np.outer(xs, kx)
-    b = np.outer(ys, ky) + (waves.phase - waves.omega * t)
-    ca, sa = np.cos(a).astype(dtype), np.sin(a).astype(dtype)
-    cb, sb = np.cos(b).astype(dtype), np.sin(b).astype(dtype)
+    a = np.outer(xs, waves.kx)
+    b = np.outer(ys, waves.ky) + (waves.phase - waves.omega * t)
+    M = np.concatenate([np.cos(a), np.sin(a)], axis=1).astype(dtype)  # (Nx, 2K)
+    cb, sb = np.cos(b), np.sin(b)  # (Ny, K)
+    w = _field_weights(waves, chop)
+    K, F = len(waves), len(fields)
+    B = np.empty((2 * K, len(ys), F), dtype)
+    for c, name in enumerate(fields):
+        if name in _COS_FIELDS:
+            B[:K, :, c], B[K:, :, c] = (cb * w[name]).T, (-sb * w[name]).T
+        else:
+            B[:K, :, c], B[K:, :, c] = (sb * w[name]).T, (cb * w[name]).T
+    return (M @ B.reshape(2 * K, -1)).reshape(len(xs), len(ys), F)
 
-    def cos_sum(w):  # sum_k w_k cos(a + b)
-        w = w.astype(dtype)
-        return ca @ (cb * w).T - sa @ (sb * w).T
 
-    def sin_sum(w):  # sum_k w_k sin(a + b)
-        w = w.astype(dtype)
-        return sa @ (cb * w).T + ca @ (sb * w).T
-
-    weights = {
-        "height": (cos_sum, A),
-        "dx": (sin_sum, -chop * ux * A),
-        "dy": (sin_sum, -chop * uy * A),
-        "gx": (sin_sum, -kx * A),
-        "gy": (sin_sum, -ky * A),
-        "jxx": (cos_sum, -chop * ux * kx * A),
-        "jyy": (cos_sum, -chop * uy * ky * A),
-        "jxy": (cos_sum, -chop * ux * ky * A),
-    }
-    return {f: weights[f][0](weights[f][1]) for f in fields}
+def evaluate_grid(waves: WaveSet, xs, ys, t, chop=0.0, dtype=np.float64, fields=FIELDS):
+    """Fields on a regular grid as a dict of (Nx, Ny) arrays (see evaluate_grid_interleaved)."""
+    out = evaluate_grid_interleaved(waves, xs, ys, t, chop, fields, dtype)
+    return {f: out[:, :, c] for c, f in enumerate(fields)}
 
 
 def grid_coordinates(size, resolution):

@@ -15,12 +15,15 @@ def test_register_unregister_cycles_leave_nothing_behind():
     classes = registered_names()
     assert "SEAWATER_PT_main" in classes
     groups = len(bpy.data.node_groups)
+    handlers = len(bpy.app.handlers.frame_change_post)
     for _ in range(100):
         seawater_addon.unregister()
         assert registered_names() == []
         assert "seawater" not in bpy.types.Object.bl_rna.properties
         assert "seawater" not in bpy.types.Scene.bl_rna.properties
+        assert len(bpy.app.handlers.frame_change_post) == handlers - 1
         seawater_addon.register()
+    assert len(bpy.app.handlers.frame_change_post) == handlers
     assert registered_names() == classes
     assert len(bpy.data.node_groups) == groups  # registering builds no data
 

@@ -151,3 +151,22 @@ def test_add_sea_operator_and_undo_safe_defaults(scene):
     obj = bpy.context.active_object
     assert sea_object.is_sea(obj) and obj.seawater.resolution == 32
     assert obj.active_material is not None and obj.active_material.node_tree.nodes.get("SeaWater Surface")
+
+
+def test_fast_playback_writes_the_same_surface_as_the_nodes(scene):
+    from seawater_addon.blender import fast_playback
+
+    obj = add(scene, waves=24, resolution=96, choppiness=0.9, seed=9)
+    scene.frame_set(17)
+    nodes = sea_object.evaluated_positions(obj).copy()
+    obj.seawater.playback = "NUMPY"
+    prev = fast_playback.preview_of(obj)
+    assert prev is not None and prev.hide_render and not obj.modifiers["SeaWater"].show_viewport
+    assert obj.modifiers["SeaWater"].show_render  # renders keep the portable path
+    scene.frame_set(17)
+    fast = sea_object.evaluated_positions(prev)
+    assert np.max(np.abs(fast - nodes)) < 1e-4
+    scene.frame_set(30)  # the handler follows the timeline
+    assert np.max(np.abs(sea_object.evaluated_positions(prev) - reference(sea_object.params_of(obj), 30)[0])) < 1e-4
+    obj.seawater.playback = "NODES"
+    assert fast_playback.preview_of(obj) is None and obj.modifiers["SeaWater"].show_viewport

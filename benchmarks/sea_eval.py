@@ -1,0 +1,100 @@
+"""Sea evaluation per frame: our Geometry Nodes sea, its numpy fast path and its bake,
+against Blender's Ocean modifier at equal vertex counts, measured in the same run.
+
+    .venv/bin/python -m benchmarks.sea_eval [--quick] [--out out/bench]
+"""
+from __future__ import annotations
+
+import argparse
+
+import bpy
+import numpy as np
+
+from seawater_addon.blender import fast_playback, sea_object, session
+from seawater_addon.core import waves as W
+from seawater_addon.core.params import SeaParams
+
+from .common import machine, median_ms, write_json
+
+FRAMES = list(range(2, 40, 3))
+
+
+def _clear():
+    for o in list(bpy.data.objects):
+        bpy.data.objects.remove(o)
+
+
+def frame_cost(scene, repeats=5):
+    """Median milliseconds of frame_set to a new frame (depsgraph evaluation of the scene)."""
+    it = iter(FRAMES * 10)
+    return median_ms(lambda: scene.frame_set(next(it)), repeats=repeats)
+
+
+def ours(scene, resolution, waves, playback="NODES"):
+    """Frame cost of our sea with its Geometry Nodes or its numpy playback."""
+    _clear()
+    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=resolution, waves=waves, size=200.0,
+                                                            choppiness=0.5))
+    obj.seawater.playback = playback
+    ms = frame_cost(scene)
+    shown = fast_playback.preview_of(obj) if playback == "NUMPY" else obj
+    ev = shown.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    n = len(ev.data.vertices)
+    normals_ms = median_ms(lambda: (shown.data.update() if playback == "NUMPY" else obj.update_tag(),
+                                    bpy.context.evaluated_depsgraph_get().update(),
+                                    shown.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertex_normals[0]),
+                           repeats=3) if playback == "NUMPY" else float("nan")
+    return ms, n, normals_ms
+
+
+def ocean(scene, resolution):
+    """Blender's Ocean modifier, its time animated by keyframes (as an artist would)."""
+    _clear()
+    me = bpy.data.meshes.new("ocean")
+    obj = bpy.data.objects.new("ocean", me)
+    scene.collection.objects.link(obj)
+    mod = obj.modifiers.new("Ocean", "OCEAN")
+    mod.resolution = mod.viewport_resolution = resolution  # headless depsgraphs use the viewport one
+    mod.geometry_mode = "GENERATE"
+    mod.time = 1.0
+    mod.keyframe_insert("time", frame=1)
+    mod.time = 10.0
+    mod.keyframe_insert("time", frame=250)
+    ms = frame_cost(scene)
+    n = len(obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)
+    return ms, n
+
+
+# Ocean modifier grids have (R^2 + 1)^2 vertices; ours are sized to match exactly.
+OCEAN_RES = {257: 16, 530: 23, 1025: 32}
+
+
+def run(quick=False):
+    session.start()
+    scene = bpy.context.scene
+    sizes = [257, 530] if quick else [257, 530, 1025]
+    ks = [8, 32] if quick else [8, 32, 64]
+    rows = []
+    for n in sizes:
+        o_ms, o_n = ocean(scene, OCEAN_RES[n])
+        for k in ks:
+            g_ms, g_n, _ = ours(scene, n, k, "NODES")
+            f_ms, f_n, normals_ms = ours(scene, n, k, "NUMPY")
+            assert g_n == f_n == o_n, (g_n, f_n, o_n)
+            row = {"grid": n, "vertices": g_n, "waves": k, "nodes_ms": g_ms, "numpy_ms": f_ms,
+                   "normals_ms": normals_ms, "ocean_ms": o_ms,
+                   "nodes_vs_ocean": o_ms / g_ms, "numpy_vs_ocean": o_ms / f_ms}
+            rows.append(row)
+            print(f"{g_n:8d} vertices K={k:3d}: nodes {g_ms:7.1f} ms | numpy playback {f_ms:6.1f} ms "
+                  f"(+{normals_ms:5.1f} ms if normals are drawn) | Ocean modifier {o_ms:7.1f} ms | "
+                  f"Ocean/nodes {o_ms / g_ms:5.2f}x, Ocean/numpy {o_ms / f_ms:6.2f}x")
+    _clear()
+    return {"machine": machine(), "sea_eval": rows}
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default="out/bench")
+    a = ap.parse_args()
+    print(write_json(f"{a.out}/sea_eval.json", run(a.quick)))

@@ -1,0 +1,140 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Fast viewport playback: numpy matrix products write a preview grid every frame.
+
+The Geometry Nodes sea is the portable path: it renders, and plays in Blender without the
+add-on. Summing K waves per vertex in nodes costs ~5 ns per vertex per wave, while the
+separable numpy form (core.waves.evaluate_grid) costs ~0.25, so with ``playback = 'NUMPY'``
+the sea's modifier is hidden in the viewport and a child "preview" mesh, hidden from
+renders, receives the same surface from a frame-change handler through the attribute API
+(``attributes['position'].data.foreach_set``). Renders always use the nodes.
+"""
+from __future__ import annotations
+
+import bpy
+import numpy as np
+from bpy.app.handlers import persistent
+
+from ..core import waves as W
+from ..nodes import node_groups
+from . import sea_object
+
+PREVIEW_SUFFIX = " Preview"
+
+
+def preview_of(obj):
+    return next((c for c in obj.children if c.get("seawater_preview_of") == obj.name), None)
+
+
+def _grid_mesh(name, params):
+    """A grid with Blender's vertex order (index = ix * n + iy) and UVs, like the GN grid."""
+    n = params.resolution
+    xs = W.grid_coordinates(params.size, n)
+    X, Y = np.meshgrid(xs, xs, indexing="ij")
+    me = bpy.data.meshes.new(name)
+    me.vertices.add(n * n)
+    me.attributes["position"].data.foreach_set("vector", np.stack([X, Y, 0 * X], -1).astype(np.float32).ravel())
+    ix, iy = np.meshgrid(np.arange(n - 1), np.arange(n - 1), indexing="ij")
+    a = (ix * n + iy).ravel()
+    quads = np.stack([a, a + n, a + n + 1, a + 1], -1)
+    me.loops.add(quads.size)
+    me.polygons.add(len(quads))
+    me.loops.foreach_set("vertex_index", quads.ravel().astype(np.int32))
+    me.polygons.foreach_set("loop_start", np.arange(0, quads.size, 4, dtype=np.int32))
+    me.polygons.foreach_set("use_smooth", np.ones(len(quads), bool))
+    uv = me.uv_layers.new(name=node_groups.sea.UV_MAP)
+    corner = quads.ravel()
+    u = (corner // n) / (n - 1)
+    v = (corner % n) / (n - 1)
+    uv.data.foreach_set("uv", np.stack([u, v], -1).astype(np.float32).ravel())
+    me.attributes.new(node_groups.sea.ATTR_FOAM, "FLOAT", "POINT")
+    me.attributes.new(node_groups.sea.ATTR_HEIGHT, "FLOAT", "POINT")
+    me.update()
+    return me
+
+
+def enable(obj):
+    """Switch a sea to numpy playback (creates its preview child)."""
+    params = sea_object.params_of(obj)
+    prev = preview_of(obj)
+    if prev is not None:
+        bpy.data.objects.remove(prev)
+    me = _grid_mesh(obj.name + PREVIEW_SUFFIX, params)
+    if obj.active_material is not None:
+        me.materials.append(obj.active_material)
+    prev = bpy.data.objects.new(obj.name + PREVIEW_SUFFIX, me)
+    prev["seawater_preview_of"] = obj.name
+    prev.parent = obj
+    prev.hide_render = True
+    prev.hide_select = True
+    for coll in obj.users_collection:
+        coll.objects.link(prev)
+    obj.modifiers[sea_object.MODIFIER].show_viewport = False
+    update(obj, bpy.context.scene)
+    return prev
+
+
+def disable(obj):
+    prev = preview_of(obj)
+    if prev is not None:
+        me = prev.data
+        bpy.data.objects.remove(prev)
+        bpy.data.meshes.remove(me)
+    obj.modifiers[sea_object.MODIFIER].show_viewport = True
+
+
+_REST: dict = {}
+
+
+def _rest(size, n):
+    """Rest positions of the grid, (n, n, 3) float32, cached per (size, n)."""
+    key = (size, n)
+    if key not in _REST:
+        _REST.clear()
+        xs = W.grid_coordinates(size, n)
+        X, Y = np.meshgrid(xs, xs, indexing="ij")
+        _REST[key] = np.stack([X, Y, np.zeros_like(X)], -1).astype(np.float32)
+    return _REST[key]
+
+
+def update(obj, scene):
+    """Write the sea at the scene's current time into the preview mesh."""
+    prev = preview_of(obj)
+    if prev is None:
+        return
+    params = sea_object.params_of(obj)
+    n = params.resolution
+    if len(prev.data.vertices) != n * n:
+        enable(obj)
+        return
+    waves = W.as_stored(W.make_waves_cached(params))
+    xs = W.grid_coordinates(params.size, n)
+    t = W.sim_time(params, scene.frame_current / (scene.render.fps / scene.render.fps_base))
+    # (dx, dy, H) interleaved is the displacement vector: one matrix product, added in place.
+    pos = W.evaluate_grid_interleaved(waves, xs, xs, t, params.choppiness, ("dx", "dy", "height"), np.float32)
+    np.add(pos, _rest(params.size, n), out=pos)
+    me = prev.data
+    me.attributes["position"].data.foreach_set("vector", pos.ravel())
+    me.attributes[node_groups.sea.ATTR_HEIGHT].data.foreach_set("value", np.ascontiguousarray(pos[:, :, 2]).ravel())
+    if params.choppiness > 0:
+        j = W.evaluate_grid_interleaved(waves, xs, xs, t, params.choppiness, ("jxx", "jyy", "jxy"), np.float32)
+        J = node_groups.waves.jacobian(j[:, :, 0], j[:, :, 1], j[:, :, 2])
+        amount = node_groups.waves.foam_amount(J, params.foam_threshold, params.foam_softness)
+        me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", amount.astype(np.float32).ravel())
+    me.update()
+
+
+@persistent
+def on_frame_change(scene, depsgraph=None):
+    for obj in scene.objects:
+        if obj.type == "MESH" and obj.seawater.is_sea and obj.seawater.playback == "NUMPY":
+            update(obj, scene)
+
+
+def register_handlers():
+    if on_frame_change not in bpy.app.handlers.frame_change_post:
+        bpy.app.handlers.frame_change_post.append(on_frame_change)
+
+
+def unregister_handlers():
+    while on_frame_change in bpy.app.handlers.frame_change_post:
+        bpy.app.handlers.frame_change_post.remove(on_frame_change)
