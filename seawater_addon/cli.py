@@ -66,6 +66,14 @@ def build_parser():
     r.add_argument("--overwrite", action="store_true", help="re-render frames that already exist")
     r.add_argument("--save-blend", metavar="FILE", help="also save the built scene as a .blend (renders without the add-on)")
 
+    f = sub.add_parser("figures", help="render every sample scene with both engines and a contact sheet",
+                       description="Render sample_scenes/*.toml with EEVEE and Cycles into a folder with index.md/.html.")
+    f.add_argument("scenes", nargs="*", help="scene files (default: sample_scenes/*.toml)")
+    f.add_argument("--out", default="out/figures", help="output folder (default: out/figures)")
+    f.add_argument("--engines", default="eevee,cycles", help="comma-separated engines (default: eevee,cycles)")
+    f.add_argument("--resolution", help="WxH for every figure")
+    f.add_argument("--samples", type=_positive_int("--samples", 1, 65536), help="samples per pixel")
+
     n = sub.add_parser("normal-map", help="write the sphere-disc normal map",
                        description="Write the paper's TexGenSphereNormalMap texture (PNG or EXR).")
     n.add_argument("--resolution", type=_spec_arg(NORMAL_MAP["resolution"]), default=10, help="discs per row and column")
@@ -170,6 +178,35 @@ def cmd_normal_map(args):
     return 0
 
 
+def cmd_figures(args):
+    from .core.scene_file import ENGINES
+
+    try:
+        scenes = [Path(p) for p in args.scenes] or sorted(Path("sample_scenes").glob("*.toml"))
+        if not scenes:
+            raise ParameterError("scenes: no scene files given and none in sample_scenes/")
+        engines = tuple(e.strip().upper() for e in args.engines.split(","))
+        for e in engines:
+            if e not in ENGINES:
+                raise ParameterError(f"--engines: expected eevee and/or cycles, got {e.lower()!r}")
+        resolution = F.parse_resolution(args.resolution) if args.resolution else None
+        from .core.scene_file import load_scene
+
+        for s in scenes:
+            load_scene(s)  # every file is checked before the first render
+        _check_out_dir(Path(args.out))
+    except ParameterError as e:
+        return _fail(str(e))
+    from .blender import figures, session
+
+    session.start()
+    rows, failed = figures.render_figures(scenes, args.out, engines, resolution, args.samples)
+    print(f"{Path(args.out) / 'index.html'}: {len(rows)} scenes, {len(failed)} failed renders")
+    for msg in failed:
+        print(f"failed: {msg}", file=sys.stderr)
+    return 0 if not failed else EXIT_FAILED_FRAMES
+
+
 def main(argv=None):
     args = build_parser().parse_args(argv)
-    return {"render": cmd_render, "normal-map": cmd_normal_map}[args.command](args)
+    return {"render": cmd_render, "normal-map": cmd_normal_map, "figures": cmd_figures}[args.command](args)

@@ -16,6 +16,11 @@ def configure(scene, engine, samples=16, resolution=None, sun=None, file_format=
         ee.taa_render_samples = samples
         ee.use_raytracing = True  # reflections and refraction through the surface
         ee.ray_tracing_method = "SCREEN"
+        rt = ee.ray_tracing_options
+        rt.resolution_scale = "1"
+        rt.screen_trace_quality = 1.0
+        rt.screen_trace_thickness = 2.0  # metres: refracted rays reach a floor a few metres down
+        rt.trace_max_roughness = 0.5
         ee.use_shadows = True
     else:
         cy = scene.cycles

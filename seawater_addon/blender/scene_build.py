@@ -62,11 +62,29 @@ def _fill(scene, spec: SceneSpec):
     if spec.sea_enabled:
         mat = shading.sea_material(spec.sea, spec.shading, sun=sun, name=spec.name + " Sea", scene=scene)
         sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)
+    if spec.floor["enabled"]:
+        _floor(scene, spec)
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
     render_setup.configure(scene, r["engine"], samples=r["samples"], resolution=r["resolution"],
                            sun=sun, file_format=r["format"])
     return scene
+
+
+def _floor(scene, spec: SceneSpec):
+    """A flat sandy floor under the sea (what refraction and caustics land on)."""
+    half = spec.sea.size / 2.0
+    me = bpy.data.meshes.new(spec.name + " Floor")
+    me.from_pydata([(-half, -half, 0), (half, -half, 0), (half, half, 0), (-half, half, 0)], [], [(0, 1, 2, 3)])
+    mat = bpy.data.materials.new(spec.name + " Floor")
+    bsdf = mat.node_tree.nodes.get("Principled BSDF")
+    bsdf.inputs["Base Color"].default_value = (*spec.floor["color"], 1.0)
+    bsdf.inputs["Roughness"].default_value = 0.9
+    me.materials.append(mat)
+    obj = bpy.data.objects.new(spec.name + " Floor", me)
+    obj.location.z = -spec.floor["depth"]
+    scene.collection.objects.link(obj)
+    return obj
 
 
 def _world(spec: SceneSpec):

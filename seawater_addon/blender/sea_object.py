@@ -106,6 +106,9 @@ def create_sea(collection, params: SeaParams, name: str = "Sea", material=None):
         mod = obj.modifiers.new(MODIFIER, "NODES")
         mod.node_group = tree
         obj.seawater.is_sea = True
+        # Light reaches the floor through the surface as transmitted light (and the caustics
+        # texture), not as a shadow: a refractive surface would block every shadow ray.
+        obj.visible_shadow = False
         set_params(obj, params)
         apply_params(obj, params)
         if material is not None:

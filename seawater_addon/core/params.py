@@ -78,7 +78,7 @@ SEA_SPECS = (
     Spec("size", float, 200.0, 0.0, 1e5, lo_open=True, doc="Side of the square sea patch in metres"),
     Spec("resolution", int, 256, 2, GRID_RESOLUTION_MAX, doc="Grid vertices per side"),
     Spec("spectrum", str, "JONSWAP", choices=SPECTRA, doc="Ocean wave spectrum"),
-    Spec("waves", int, 32, 1, WAVES_MAX, doc="Number of wave components K"),
+    Spec("waves", int, 16, 1, WAVES_MAX, doc="Number of wave components K (the detail normal map adds the small ones)"),
     Spec("seed", int, 1, 0, 2**31 - 1, doc="Random seed of directions and phases"),
     Spec("wind_speed", float, 8.0, 0.0, 60.0, doc="Wind speed at 10-19.5 m, metres per second"),
     Spec("wind_direction", float, 0.0, -360.0, 360.0, doc="Direction the wind blows towards, degrees from +X"),
@@ -116,6 +116,12 @@ class _SeaChecks:
             raise ParameterError(
                 f"min_wavelength: expected a number below max_wavelength ({self.max_wavelength:g}), "
                 f"got {self.min_wavelength:g}"
+            )
+        nyquist = 2.0 * self.size / (self.resolution - 1)
+        if nyquist >= self.max_wavelength:
+            raise ParameterError(
+                f"resolution: {self.resolution} vertices over {self.size:g} m hold no wave shorter than "
+                f"{nyquist:g} m, above max_wavelength ({self.max_wavelength:g} m); raise resolution or max_wavelength"
             )
         if self.tile and self.max_wavelength > self.size:
             raise ParameterError(

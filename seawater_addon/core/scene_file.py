@@ -46,6 +46,11 @@ SECTIONS = {
         Spec("fps", int, 24, 1, 240, doc="Frames per second"),
         Spec("format", str, "PNG", choices=FORMATS, doc="Output image format"),
     ),
+    "floor": (
+        Spec("enabled", bool, False, doc="Add a flat sea floor (shallow water, caustics)"),
+        Spec("depth", float, 4.0, 0.0, 1e4, lo_open=True, doc="Depth of the floor below the mean surface, metres"),
+        Spec("color", tuple, (0.62, 0.55, 0.42), length=3, doc="Floor albedo (sand), linear RGB"),
+    ),
     "sphere": (
         Spec("enabled", bool, False, doc="Add a UV sphere shaded with the sphere-disc normal map"),
         Spec("radius", float, 1.0, 0.0, 1e4, lo_open=True, doc="Sphere radius, metres"),
@@ -62,11 +67,13 @@ RESOLUTION_MAX = 16384
 class SceneSpec:
     path: str
     name: str
+    description: str
     camera: dict
     sun: dict
     sky: dict
     render: dict
     sphere: dict
+    floor: dict
     sea: SeaParams
     sea_enabled: bool
     shading: dict
@@ -116,8 +123,12 @@ def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
     if not isinstance(shading_raw, dict):
         raise ParameterError(f"{path}: [shading]: expected a table, got {type(shading_raw).__name__}")
     shading = check_shading(shading_raw, f"{path}: [shading] ")
-    return SceneSpec(path, name, sec["camera"], sec["sun"], sec["sky"], sec["render"], sec["sphere"],
-                     sea, extra["enabled"], shading)
+    if sec["floor"]["enabled"]:
+        if "floor_depth" in shading_raw:
+            raise ParameterError(f"{path}: [shading] floor_depth: set by [floor] depth when the floor is enabled")
+        shading["floor_depth"] = sec["floor"]["depth"]
+    return SceneSpec(path, name, desc, sec["camera"], sec["sun"], sec["sky"], sec["render"], sec["sphere"],
+                     sec["floor"], sea, extra["enabled"], shading)
 
 
 def load_scene(path) -> SceneSpec:

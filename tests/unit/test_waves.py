@@ -52,7 +52,7 @@ def test_pierson_moskowitz_significant_height_is_0_21_u2_over_g():
     # Pierson & Moskowitz (1964): a fully developed sea has Hs = 0.21 U19.5^2 / g.
     for u in (5.0, 10.0, 15.0):
         p = SeaParams(spectrum="PIERSON_MOSKOWITZ", wind_speed=u, waves=64, min_wavelength=0.5,
-                      max_wavelength=5000.0, size=10000.0)
+                      max_wavelength=5000.0, size=200.0, resolution=2048)
         hs = W.make_waves(p).significant_height()
         assert hs == pytest.approx(0.21 * u * u / G, rel=0.02)
 
@@ -60,8 +60,18 @@ def test_pierson_moskowitz_significant_height_is_0_21_u2_over_g():
 @pytest.mark.parametrize("spectrum", ["PIERSON_MOSKOWITZ", "JONSWAP", "PHILLIPS"])
 def test_wave_set_carries_the_spectrum_energy(spectrum):
     # Hs = 4 sqrt(m0): the components' variance sum(A^2/2) equals the band integral of S.
-    p = SeaParams(spectrum=spectrum, wind_speed=9.0, waves=16, min_wavelength=2.0, max_wavelength=300.0, size=400.0)
+    p = SeaParams(spectrum=spectrum, wind_speed=9.0, waves=16, min_wavelength=2.0, max_wavelength=300.0, size=400.0,
+                  resolution=512)
     assert W.make_waves(p).significant_height() == pytest.approx(W.spectral_hs(p), rel=0.01)
+
+
+def test_waves_shorter_than_the_grid_can_hold_are_left_out():
+    coarse = SeaParams(size=1000.0, resolution=101, min_wavelength=1.0, max_wavelength=200.0, waves=32)
+    assert W.nyquist_wavelength(coarse) == pytest.approx(20.0)
+    ws = W.make_waves(coarse)
+    assert np.min(2 * np.pi / ws.k) >= 20.0 * 0.999  # no aliasing wave in the geometry
+    with pytest.raises(ParameterError, match="resolution: 11 vertices over 1000 m hold no wave shorter than 200 m"):
+        SeaParams(size=1000.0, resolution=11, max_wavelength=150.0)
 
 
 def test_jonswap_peak_is_sharper_than_pierson_moskowitz():
@@ -86,8 +96,12 @@ def test_waves_are_deterministic_from_the_seed():
 def test_directions_follow_the_wind():
     p = SeaParams(waves=256, wind_direction=60.0, spreading=16.0)
     ws = W.make_waves(p)
-    mean = np.degrees(np.arctan2(np.sum(ws.amplitude**2 * ws.ky / ws.k), np.sum(ws.amplitude**2 * ws.kx / ws.k)))
-    assert mean == pytest.approx(60.0, abs=3.0)
+    theta = np.arctan2(ws.ky, ws.kx)
+    mean = np.degrees(np.arctan2(np.mean(np.sin(theta)), np.mean(np.cos(theta))))
+    assert mean == pytest.approx(60.0, abs=1.0)
+    # cos^2s(theta/2) ~ exp(-s theta^2 / 4) for large s: a spread of sqrt(2/s) rad = 20 degrees
+    spread = np.degrees(np.sqrt(np.mean((theta - np.radians(60.0)) ** 2)))
+    assert 14.0 < spread < 26.0
 
 
 def test_grid_fast_path_equals_direct_path():
