@@ -50,7 +50,7 @@ extension: $(STAMP) validate
 	$(BLENDER_EXT) build --source-dir . --output-dir dist $(VALID_TAGS)
 
 bench: $(STAMP)
-	$(PY) -m benchmarks.run --out out/bench
+	$(PY) -m benchmarks.run --out out/bench --docs docs/benchmarks.md
 
 figures: $(STAMP)
 	$(PY) -m seawater_addon figures --out out/figures

@@ -98,3 +98,24 @@ if __name__ == "__main__":
     ap.add_argument("--out", default="out/bench")
     a = ap.parse_args()
     print(write_json(f"{a.out}/sea_eval.json", run(a.quick)))
+
+
+# Figure 9 of the paper: frames per second against grid points, 800 up to 4M.
+FIG9_OCEAN_RES = (5, 8, 11, 16, 23, 32, 45)  # (R^2 + 1)^2 = 676 ... 4.1M vertices
+
+
+def figure9(quick=False, waves=16):
+    session.start()
+    scene = bpy.context.scene
+    rows = []
+    for R in FIG9_OCEAN_RES[:5] if quick else FIG9_OCEAN_RES:
+        n = R * R + 1
+        o_ms, o_n = ocean(scene, R)
+        g_ms, g_n, _ = ours(scene, n, waves, "NODES")
+        f_ms, _, _ = ours(scene, n, waves, "NUMPY")
+        rows.append({"points": g_n, "ocean_points": o_n, "nodes_fps": 1000 / g_ms, "numpy_fps": 1000 / f_ms,
+                     "ocean_fps": 1000 / o_ms, "waves": waves})
+        print(f"Figure 9: {g_n:8d} points: nodes {1000 / g_ms:7.1f} FPS, numpy {1000 / f_ms:7.1f} FPS, "
+              f"Ocean {1000 / o_ms:7.1f} FPS")
+    _clear()
+    return rows

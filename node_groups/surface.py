@@ -11,16 +11,17 @@
 * Specular (Eqs. 5-6): the Cook-Torrance lobe with a Beckmann distribution, evaluated for the
   sun's actual direction (``Sun Direction``, driven from the sun object) and added as
   emission; the sun lamp itself is kept out of glossy rays so the highlight is counted once.
-* ``Debug`` > 0 replaces the shader by one term as emission (see DEBUG), for the tests.
+* The ``Debug`` output shows one term (``Debug`` input, see DEBUG) as emission, for the tests.
+  It is a separate output so renders compile none of it unless a material output uses it.
 """
 from __future__ import annotations
 
 from . import expr, optics
-from .expr import Sock, dot, equal, greater, maximum, normalize, scale, splat, vexp, vmix
+from .expr import Sock, dot, equal, maximum, normalize, scale, splat, vexp, vmix
 from .groups import add_interface, get_or_create_tree
 
 NAME = "SeaWater Surface"
-VERSION = 2
+VERSION = 3
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9}
@@ -46,7 +47,7 @@ INPUTS = (
     ("Foam Color", "COLOR", (0.9, 0.92, 0.92, 1.0)),
     ("Debug", "INT", 0, 0, 9),
 )
-OUTPUTS = (("Shader", "SHADER"),)
+OUTPUTS = (("Shader", "SHADER"), ("Debug", "SHADER"))
 
 
 def ensure():
@@ -141,10 +142,9 @@ def _build(tree):
         value = value + scale(v, equal(dbg, DEBUG[name]))
     debug = _shader(b, "ShaderNodeEmission", d + 5, Strength=1.0)
     b.link(value.socket, debug.inputs["Color"])
-    out_mix = _shader(b, "ShaderNodeMixShader", d + 6, Fac=greater(dbg, 0.5))
-    _pair(b, out_mix, foam_mix.outputs["Shader"], debug.outputs["Emission"])
     gout = b.node("NodeGroupOutput", depth=d + 7)
-    b.link(out_mix.outputs["Shader"], gout.inputs["Shader"])
+    b.link(foam_mix.outputs["Shader"], gout.inputs["Shader"])
+    b.link(debug.outputs["Emission"], gout.inputs["Debug"])
     return tree
 
 

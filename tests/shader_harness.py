@@ -45,8 +45,7 @@ def debug_scene(sun_dir=(0.3, -0.4, 0.866), roughness=0.3, ior=1.333, size=48, i
 
 
 def render_channel(scene, mat, name, folder: Path):
-    node = shading.surface_node(mat)
-    node.inputs["Debug"].default_value = DEBUG[name]
+    shading.set_debug(mat, name)
     path = folder / f"{name}.exr"
     batch.render_still(scene, path)
     px = images.read_image(path)[..., :3].astype(np.float64)

@@ -17,6 +17,7 @@ surface = node_groups.surface
 MATERIAL = "SeaWater"
 GROUP_NODE = "SeaWater Surface"
 DETAIL_IMAGE = "SeaWater Detail Normals"
+DEBUG_OUTPUT = "SeaWater Debug Output"
 
 # shading setting -> surface group input
 _SOCKETS = {
@@ -36,6 +37,15 @@ _SOCKETS = {
 
 def surface_node(material):
     return material.node_tree.nodes.get(GROUP_NODE) if material and material.node_tree else None
+
+
+def set_debug(material, channel=None):
+    """Show one term of the light model (a key of node_groups.surface.DEBUG) or the shader."""
+    nt = material.node_tree
+    surface_node(material).inputs["Debug"].default_value = surface.DEBUG[channel] if channel else 0
+    debug_out = nt.nodes[DEBUG_OUTPUT]
+    main = next(n for n in nt.nodes if n.bl_idname == "ShaderNodeOutputMaterial" and n != debug_out)
+    (debug_out if channel else main).is_active_output = True
 
 
 def apply_shading(material, shading: dict):
@@ -84,6 +94,11 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     out = nt.nodes.new("ShaderNodeOutputMaterial")
     out.location = (700, 0)
     _link(nt, group.outputs["Shader"], out.inputs["Surface"])
+    debug_out = nt.nodes.new("ShaderNodeOutputMaterial")
+    debug_out.name = debug_out.label = DEBUG_OUTPUT
+    debug_out.location = (700, -200)
+    _link(nt, group.outputs["Debug"], debug_out.inputs["Surface"])
+    out.is_active_output = True
 
     foam = nt.nodes.new("ShaderNodeAttribute")
     foam.attribute_name = node_groups.sea.ATTR_FOAM

@@ -8,6 +8,7 @@ Pure numpy: no bpy.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -79,18 +80,41 @@ class TexGenSphereNormalMap:
         NORMAL_MAP["resolution"].check(self.resolution)
         NORMAL_MAP["bump_radius"].check(self.bump_radius)
 
+    def _cell(self, t):
+        """Centre of the lattice cell holding t (scalar or array), clamped into [0, 1)."""
+        n = self.resolution
+        return (np.minimum(np.floor(t * n), n - 1) + 0.5) / n
+
     def disc(self, u, v):
         """Centre (cu, cv) of the disc the texel would belong to, and whether it is inside."""
-        n = self.resolution
         u = np.asarray(u, np.float64)
         v = np.asarray(v, np.float64)
-        cu = (np.minimum(np.floor(u * n), n - 1) + 0.5) / n
-        cv = (np.minimum(np.floor(v * n), n - 1) + 0.5) / n
-        d = np.hypot((u - cu) * n, (v - cv) * n)
+        cu, cv = self._cell(u), self._cell(v)
+        d = np.hypot((u - cu) * self.resolution, (v - cv) * self.resolution)
         return cu, cv, d <= self.bump_radius
 
+    def tangent_normal(self, u, v):
+        """Tangent-space normal at one (u, v): the paper's getColor before encoding.
+
+        The disc centre's sphere normal Nc in the frame (T, B, N) at (u, v), with
+        dphi = phi_c - phi and theta = pi v:
+            Nc.T = sin(theta_c) sin(dphi)
+            Nc.B = sin(theta_c) cos(theta) cos(dphi) - cos(theta_c) sin(theta)
+            Nc.N = sin(theta_c) sin(theta) cos(dphi) + cos(theta_c) cos(theta)
+        """
+        n = self.resolution
+        cu = (min(math.floor(u * n), n - 1) + 0.5) / n
+        cv = (min(math.floor(v * n), n - 1) + 0.5) / n
+        if math.hypot((u - cu) * n, (v - cv) * n) > self.bump_radius:
+            return (0.0, 0.0, 1.0)
+        dphi = 2.0 * math.pi * (cu - u)
+        th, thc = math.pi * v, math.pi * cv
+        sd, cd = math.sin(dphi), math.cos(dphi)
+        st, ct, stc, ctc = math.sin(th), math.cos(th), math.sin(thc), math.cos(thc)
+        return (stc * sd, stc * ct * cd - ctc * st, stc * st * cd + ctc * ct)
+
     def normals(self, u, v):
-        """Tangent-space shading normals at (u, v) (vectorised)."""
+        """Tangent-space shading normals at arrays (u, v), from the frames (reference form)."""
         cu, cv, inside = self.disc(u, v)
         Nc, _, _ = sphere_frame(cu, cv)
         N, T, B = sphere_frame(u, v)
@@ -101,14 +125,38 @@ class TexGenSphereNormalMap:
 
     def get_color(self, u, v):
         """The paper's getColor(u, v): one texel's colour, a tuple of three floats."""
-        return tuple(float(c) for c in encode(self.normals(float(u), float(v))))
+        return tuple(c * 0.5 + 0.5 for c in self.tangent_normal(float(u), float(v)))
 
     def image(self, width, height=None):
-        """The whole texture, equal to get_color at every texel centre (float32)."""
+        """The whole texture, equal to get_color at every texel centre (float32, file order).
+
+        The closed form of tangent_normal separates: dphi depends on the column only, theta
+        and theta_c on the row only, so each channel is an outer product of two vectors.
+        """
         height = width if height is None else height
         check_image_size(width, height)
-        u, v = texel_centres(width, height)
-        return encode(self.normals(u, v)).astype(np.float32)
+        n = self.resolution
+        u = (np.arange(width) + 0.5) / width
+        v = (height - np.arange(height) - 0.5) / height
+        cu, cv = self._cell(u), self._cell(v)
+        du2 = ((u - cu) * n) ** 2
+        dv2 = ((v - cv) * n) ** 2
+        dphi = 2.0 * np.pi * (cu - u)
+        sd, cd = np.sin(dphi).astype(np.float32), np.cos(dphi).astype(np.float32)
+        th, thc = np.pi * v, np.pi * cv
+        st, ct, stc, ctc = (np.asarray(a, np.float32)[:, None] for a in
+                            (np.sin(th), np.cos(th), np.sin(thc), np.cos(thc)))
+        out = np.empty((height, width, 3), np.float32)
+        np.multiply(stc, sd, out=out[..., 0])
+        np.multiply(stc * ct, cd, out=out[..., 1])
+        out[..., 1] -= ctc * st
+        np.multiply(stc * st, cd, out=out[..., 2])
+        out[..., 2] += ctc * ct
+        outside = (dv2[:, None] + du2[None, :]) > self.bump_radius**2
+        out[outside] = (0.0, 0.0, 1.0)
+        out *= 0.5
+        out += 0.5
+        return out
 
 
 def detail_normal_map(size_px, tile_m, spectrum_fn, k_min, wind_dir_rad, spreading, seed, depth):

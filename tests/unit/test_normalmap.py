@@ -98,3 +98,12 @@ def test_detail_map_tiles_seamlessly():
     assert seam < 2.0 * interior
     seam_v = np.abs(img[0] - img[-1]).mean()
     assert seam_v < 2.0 * np.abs(img[100] - img[101]).mean()
+
+
+def test_closed_form_equals_the_tangent_frame_projection():
+    gen = NM.TexGenSphereNormalMap(7, 0.6)
+    rng = np.random.default_rng(1)
+    u, v = rng.random(500), rng.random(500) * 0.98 + 0.01
+    frames = gen.normals(u, v)
+    closed = np.array([gen.tangent_normal(a, b) for a, b in zip(u, v)])
+    assert np.allclose(frames, closed, atol=1e-12)

@@ -1,0 +1,54 @@
+"""What the sea material costs a frame, in EEVEE and Cycles, against a plain Principled
+BSDF water material on the same scene (median of several renders, same process)."""
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+
+import bpy
+
+from seawater_addon.blender import batch, render_setup, scene_build, sea_object, session
+from seawater_addon.core.scene_file import load_scene
+
+
+def principled_water():
+    mat = bpy.data.materials.new("Principled water")
+    bsdf = mat.node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (0.02, 0.1, 0.12, 1.0)
+    bsdf.inputs["Roughness"].default_value = 0.05
+    bsdf.inputs["IOR"].default_value = 1.333
+    bsdf.inputs["Transmission Weight"].default_value = 1.0
+    mat.use_raytrace_refraction = True
+    return mat
+
+
+def run(root, quick=False, resolution=(160, 90)):
+    spec = load_scene(Path(root) / "sample_scenes" / "default.toml")
+    scene = scene_build.build_scene(spec)
+    session.make_current(scene)
+    sea = next(o for o in scene.objects if sea_object.is_sea(o))
+    ours = sea.active_material
+    plain = principled_water()
+    rows = []
+    repeats = 2 if quick else 3
+    with tempfile.TemporaryDirectory() as d:
+        for engine, samples in (("EEVEE", 4), ("CYCLES", 16)):
+            render_setup.configure(scene, engine, samples=samples, resolution=resolution)
+            times = {}
+            for label, mat in (("sea", ours), ("principled", plain)):
+                sea_object.set_material(sea, mat)
+                batch.render_still(scene, Path(d) / "warm.png")  # shader compilation, caches
+                samples_ms = []
+                for _ in range(repeats):
+                    t0 = time.perf_counter()
+                    batch.render_still(scene, Path(d) / "x.png")
+                    samples_ms.append((time.perf_counter() - t0) * 1000)
+                times[label] = sorted(samples_ms)[len(samples_ms) // 2]
+            ratio = times["sea"] / times["principled"]
+            rows.append({"engine": engine, "samples": samples, "resolution": list(resolution),
+                         "sea_ms": times["sea"], "principled_ms": times["principled"], "ratio": ratio})
+            print(f"{engine}: sea material {times['sea']:.0f} ms, Principled water {times['principled']:.0f} ms,"
+                  f" ratio {ratio:.2f}x")
+    sea_object.set_material(sea, ours)
+    return rows

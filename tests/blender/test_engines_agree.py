@@ -1,0 +1,49 @@
+"""EEVEE previews what Cycles checks: the default scene in both engines, measured.
+
+Metric: mean absolute difference of the 8-bit PNGs (display values 0..1), and the share of
+5x5-pixel blocks whose mean differs by more than 0.05 in any channel (blocks average out
+the engines' different sampling noise). Measured here at 160x90, EEVEE 4 / Cycles 32
+samples: mean 0.0074, blocks over 0.05: 0.0 %. The bounds below are about twice that.
+"""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from seawater_addon.blender import batch, images, render_setup, scene_build, session
+from seawater_addon.core.scene_file import load_scene
+
+pytestmark = pytest.mark.render
+
+MEAN_BOUND = 0.015
+BLOCK_SHARE_BOUND = 0.02
+
+
+def blocks(x, n=5):
+    h, w = x.shape[0] // n * n, x.shape[1] // n * n
+    return x[:h, :w].reshape(h // n, n, w // n, n, -1).mean((1, 3))
+
+
+def test_default_scene_eevee_matches_cycles(root, tmp_path):
+    import bpy
+
+    before = bpy.context.scene
+    spec = load_scene(root / "sample_scenes" / "default.toml")
+    scene = scene_build.build_scene(spec)
+    px = {}
+    try:
+        for engine, samples in (("EEVEE", 4), ("CYCLES", 32)):
+            render_setup.configure(scene, engine, samples=samples, resolution=(160, 90))
+            path = Path(tmp_path) / f"{engine}.png"
+            batch.render_still(scene, path)
+            px[engine] = images.read_image(path)
+    finally:
+        bpy.data.scenes.remove(scene)
+    assert bpy.context.scene == before
+    eevee, cycles = px["EEVEE"], px["CYCLES"]
+    assert eevee.std() > 0.05 and cycles.std() > 0.05  # real pictures: sky, sea, highlight
+    mean = np.abs(eevee - cycles).mean()
+    share = (np.abs(blocks(eevee) - blocks(cycles)).max(-1) > 0.05).mean()
+    print(f"EEVEE vs Cycles: mean abs {mean:.4f}, blocks over 0.05: {share:.2%}")
+    assert mean < MEAN_BOUND
+    assert share < BLOCK_SHARE_BOUND
