@@ -39,6 +39,9 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
         s = context.active_object.seawater
         if s.error:
             layout.label(text=s.error, icon="ERROR")
+        row = layout.row(align=True)
+        row.menu("SEAWATER_MT_sea_presets", text="Presets")
+        row.operator("seawater.add_sea_preset", text="", icon="ADD")
         layout.prop(s, "playback")
         for spec in SEA_SPECS:
             layout.prop(s, spec.name)
@@ -105,6 +108,9 @@ class SEAWATER_PT_render(_SeaWaterPanel, bpy.types.Panel):
 
     def draw(self, context):
         layout = self.layout
+        row = layout.row(align=True)
+        row.operator("seawater.setup_render", text="EEVEE Preview").engine = "EEVEE"
+        row.operator("seawater.setup_render", text="Cycles Check").engine = "CYCLES"
         layout.prop(context.scene.render, "engine", text="Engine")
         layout.prop(context.scene.render, "resolution_x")
         layout.prop(context.scene.render, "resolution_y")

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import bpy
 
-from . import fast_playback, ops_normal_map, ops_sea, panels, props
+from . import fast_playback, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
 
-MODULES = (props, ops_sea, ops_normal_map, panels)
+MODULES = (props, ops_sea, ops_presets, ops_normal_map, ops_render, panels)
 
 
 def all_classes():

@@ -6,7 +6,10 @@ ENGINE_IDS = {"EEVEE": "BLENDER_EEVEE", "CYCLES": "CYCLES"}
 
 
 def configure(scene, engine, samples=16, resolution=None, sun=None, file_format="PNG"):
-    """Set what the sea needs and nothing else: engine, samples, ray tracing, shadows."""
+    """Set what the sea needs and nothing else: engine, samples, ray tracing, shadows.
+
+    ``resolution`` and ``file_format`` None leave the user's output settings alone.
+    """
     scene.render.engine = ENGINE_IDS[engine]
     if resolution is not None:
         scene.render.resolution_x, scene.render.resolution_y = resolution
@@ -34,8 +37,13 @@ def configure(scene, engine, samples=16, resolution=None, sun=None, file_format=
         cy.caustics_reflective = False
         cy.caustics_refractive = False
         cy.seed = 0
-    if sun is not None and sun.data.angle > 0:
+    if sun is not None:
+        # Soft shadows from the sun's angular size: EEVEE jitters the shadow map over the disc,
+        # Cycles samples the disc.
         sun.data.use_shadow = True
+        sun.data.use_shadow_jitter = sun.data.angle > 0
+    if file_format is None:
+        return
     img = scene.render.image_settings
     if file_format == "EXR":
         img.file_format = "OPEN_EXR"

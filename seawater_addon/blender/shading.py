@@ -48,15 +48,18 @@ def set_debug(material, channel=None):
     (debug_out if channel else main).is_active_output = True
 
 
-def apply_shading(material, shading: dict):
+def apply_shading(material, shading: dict, only=None):
+    """Set the surface group's inputs from shading values (all, or the keys in ``only``)."""
     node = surface_node(material)
     for key, socket in _SOCKETS.items():
+        if only is not None and key not in only:
+            continue
         v = shading[key]
         if socket in ("Water Color",):
             v = (*v, 1.0)
         node.inputs[socket].default_value = v if isinstance(v, tuple) else float(v)
     nmap = material.node_tree.nodes.get("Detail Normal Map")
-    if nmap is not None:
+    if nmap is not None and (only is None or "normal_map_strength" in only):
         nmap.inputs["Strength"].default_value = shading["normal_map_strength"]
 
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .normalmap import NORMAL_MAP_SPECS
+from .presets import preset
 from .params import SEA_SPECS, ParameterError, SeaParams, Spec, check_shading, defaults, spec_table
 
 ENGINES = ("EEVEE", "CYCLES")
@@ -93,7 +94,7 @@ def _section(values, specs, where):
 
 def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
     """Validate a decoded TOML document."""
-    known = {"name", "description", "sea", "shading", *SECTIONS}
+    known = {"name", "description", "preset", "sea", "shading", *SECTIONS}
     for key in data:
         if key not in known:
             raise ParameterError(f"{path}: {key}: unknown key (known: {', '.join(sorted(known))})")
@@ -113,16 +114,21 @@ def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
     sec["render"]["resolution"] = (int(w), int(h))
     if sec["render"]["frame_end"] < sec["render"]["frame_start"]:
         raise ParameterError(f"{path}: [render] frame_end: expected >= frame_start, got {sec['render']['frame_end']}")
+    base = {"sea": {}, "shading": {}}
+    if "preset" in data:
+        if not isinstance(data["preset"], str):
+            raise ParameterError(f"{path}: preset: expected a string, got {type(data['preset']).__name__}")
+        base = preset(data["preset"], f"{path}: ")
     sea_raw = data.get("sea", {})
     if not isinstance(sea_raw, dict):
         raise ParameterError(f"{path}: [sea]: expected a table, got {type(sea_raw).__name__}")
-    sea_raw = dict(sea_raw)
+    sea_raw = {**base["sea"], **sea_raw}
     extra = _section({k: sea_raw.pop(k) for k in list(sea_raw) if k == "enabled"}, SEA_EXTRA, f"{path}: [sea]")
     sea = SeaParams.from_mapping(sea_raw, f"{path}: [sea] ")
     shading_raw = data.get("shading", {})
     if not isinstance(shading_raw, dict):
         raise ParameterError(f"{path}: [shading]: expected a table, got {type(shading_raw).__name__}")
-    shading = check_shading(shading_raw, f"{path}: [shading] ")
+    shading = check_shading({**base["shading"], **shading_raw}, f"{path}: [shading] ")
     if sec["floor"]["enabled"]:
         if "floor_depth" in shading_raw:
             raise ParameterError(f"{path}: [shading] floor_depth: set by [floor] depth when the floor is enabled")
@@ -147,3 +153,33 @@ def load_scene(path) -> SceneSpec:
     return parse_scene(data, str(path))
 
 
+
+
+def reference_markdown() -> str:
+    """docs/scene-files.md: every table and key with its type, range and default."""
+    from .params import SEA_SPECS, SHADING_SPECS
+    from .presets import PRESETS
+
+    tables = [("camera", SECTIONS["camera"]), ("sun", SECTIONS["sun"]), ("sky", SECTIONS["sky"]),
+              ("sea", SEA_EXTRA + SEA_SPECS), ("shading", SHADING_SPECS), ("floor", SECTIONS["floor"]),
+              ("sphere", SECTIONS["sphere"]), ("render", SECTIONS["render"])]
+    out = ["# Scene files", "",
+           "Scene files are TOML. Top-level keys: `name` (the output prefix; default: the file's stem), "
+           "`description`, `preset` (one of " + ", ".join(f"`{p}`" for p in PRESETS) + ": sea and shading "
+           "values that the file's own keys override), and the tables below. Every key is optional; an unknown key or a value of the "
+           "wrong type or range is an error naming the file, the table, the key and what was expected.", "",
+           "This page is generated from the parameter tables (`seawater_addon/core/params.py`, "
+           "`seawater_addon/core/scene_file.py`); a test keeps it current.", ""]
+    for name, specs in tables:
+        out += [f"## [{name}]", "", "| key | type and range | default | meaning |", "|---|---|---|---|"]
+        for s in specs:
+            default = list(s.default) if isinstance(s.default, tuple) else s.default
+            out.append(f"| `{s.name}` | {s.describe()} | `{json_value(default)}` | {s.doc} |")
+        out.append("")
+    return "\n".join(out)
+
+
+def json_value(v):
+    import json
+
+    return json.dumps(v)

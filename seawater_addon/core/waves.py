@@ -323,11 +323,17 @@ def surface_positions(fields_):
     return fields_["dx"], fields_["dy"], fields_["height"]
 
 
-def surface_normal(f):
-    """Unit normal of the displaced surface, cross(dP/dx, dP/dy) from the analytic terms."""
+def area_vectors(f):
+    """cross(dP/dx0, dP/dy0) of the displaced surface P = (x0 + Dx, y0 + Dy, H): the normal
+    scaled by the surface area per unit rest area."""
     tx = np.stack([1.0 + f["jxx"], f["jxy"], f["gx"]], axis=-1)
     ty = np.stack([f["jxy"], 1.0 + f["jyy"], f["gy"]], axis=-1)
-    n = np.cross(tx, ty)
+    return np.cross(tx, ty)
+
+
+def surface_normal(f):
+    """Unit normal of the displaced surface from the analytic terms."""
+    n = area_vectors(f)
     return n / np.linalg.norm(n, axis=-1, keepdims=True)
 
 

@@ -52,12 +52,28 @@ class Recorder:
         mod, op = idname.split(".")
         assert hasattr(getattr(bpy.ops, mod), op), idname
         self.log.append(("operator", idname))
+        return OperatorProps(idname)
+
+    def menu(self, idname, **kw):
+        assert hasattr(bpy.types, idname), idname
+        self.log.append(("menu", idname))
 
     def label(self, **kw):
         self.log.append(("label", kw.get("text")))
 
     def __getattr__(self, name):  # row(), column(), box() ... return nested recorders
         return lambda *a, **k: Recorder(self.log)
+
+
+class OperatorProps:
+    """What layout.operator() returns: setting a property must name a real one."""
+
+    def __init__(self, idname):
+        mod, op = idname.split(".")
+        object.__setattr__(self, "_props", getattr(getattr(bpy.ops, mod), op).get_rna_type().properties)
+
+    def __setattr__(self, name, value):
+        assert name in self._props, f"operator has no property {name!r}"
 
 
 class Ctx:

@@ -58,3 +58,29 @@ def test_unreadable_and_malformed_files(tmp_path):
     binary.write_bytes(b"\xff\xfe\x00")
     with pytest.raises(ParameterError, match="not a UTF-8 text file"):
         load_scene(binary)
+
+
+def test_the_scene_file_reference_is_current(root):
+    from seawater_addon.core.scene_file import reference_markdown
+
+    assert (root / "docs" / "scene-files.md").read_text() == reference_markdown(), (
+        "docs/scene-files.md is stale: regenerate it with "
+        "python -c 'from seawater_addon.core.scene_file import reference_markdown as r; print(r(), end=\"\")'"
+    )
+
+
+def test_presets_are_physically_sensible_and_nameable():
+    from seawater_addon.core import waves as W
+    from seawater_addon.core.presets import PRESETS
+
+    hs = {}
+    for name in PRESETS:
+        spec = parse_scene({"preset": name}, "p.toml")
+        hs[name] = W.make_waves(spec.sea).significant_height()
+        assert spec.shading["water_color"] == PRESETS[name]["shading"]["water_color"]
+    assert hs["calm"] < 0.1 < hs["moderate"] < hs["storm"]
+    assert 3.0 < hs["storm"] < 12.0  # a gale's fully developed sea (0.21 U^2/g = 7.7 m at 19 m/s, band-limited)
+    over = parse_scene({"preset": "storm", "sea": {"wind_speed": 15.0}}, "p.toml")
+    assert over.sea.wind_speed == 15.0 and over.sea.choppiness == PRESETS["storm"]["sea"]["choppiness"]
+    with pytest.raises(ParameterError, match="p.toml: preset: expected one of 'calm'"):
+        parse_scene({"preset": "hurricane"}, "p.toml")

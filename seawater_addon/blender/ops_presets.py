@@ -1,0 +1,84 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Sea presets through Blender's preset system: built-ins plus the artist's own."""
+from __future__ import annotations
+
+import bpy
+from bl_operators.presets import AddPresetBase
+
+from ..core.params import SEA_SPECS, ParameterError, SeaParams, check_shading
+from ..core.presets import PRESETS
+from . import sea_object, shading
+
+SUBDIR = "seawater/sea"
+
+
+def apply_preset(obj, name):
+    """Set a sea's settings (and its material's colours) from a built-in preset."""
+    p = PRESETS[name]
+    current = sea_object.params_of(obj)
+    params = SeaParams(**{**{s.name: getattr(current, s.name) for s in SEA_SPECS}, **p["sea"]})
+    sea_object.set_params(obj, params)
+    sea_object.apply_params(obj, params)
+    if shading.surface_node(obj.active_material) is not None:
+        shading.apply_shading(obj.active_material, check_shading(p["shading"]), only=p["shading"])
+
+
+class SEAWATER_OT_apply_preset(bpy.types.Operator):
+    """Apply a built-in sea preset to the active sea"""
+
+    bl_idname = "seawater.apply_preset"
+    bl_label = "Apply Sea Preset"
+    bl_options = {"REGISTER", "UNDO"}
+
+    name: bpy.props.EnumProperty(
+        name="Preset", items=[(k, k.replace("_", " ").title(), v["description"]) for k, v in PRESETS.items()]
+    )
+
+    @classmethod
+    def poll(cls, context):
+        if not sea_object.is_sea(context.active_object):
+            cls.poll_message_set("Select a sea to apply a preset to")
+            return False
+        return True
+
+    def execute(self, context):
+        try:
+            apply_preset(context.active_object, self.name)
+        except ParameterError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+class SEAWATER_MT_sea_presets(bpy.types.Menu):
+    bl_label = "Sea Presets"
+    preset_subdir = SUBDIR
+    preset_operator = "script.execute_preset"
+
+    def draw(self, context):
+        layout = self.layout
+        for key, p in PRESETS.items():
+            layout.operator("seawater.apply_preset", text=key.replace("_", " ").title()).name = key
+        layout.separator()
+        bpy.types.Menu.draw_preset(self, context)  # the artist's saved presets
+
+
+class SEAWATER_OT_add_sea_preset(AddPresetBase, bpy.types.Operator):
+    """Save the active sea's settings as a preset (or remove one)"""
+
+    bl_idname = "seawater.add_sea_preset"
+    bl_label = "Add Sea Preset"
+    preset_menu = "SEAWATER_MT_sea_presets"
+    preset_subdir = SUBDIR
+    preset_defines = ["sea = bpy.context.active_object.seawater"]
+    preset_values = [f"sea.{s.name}" for s in SEA_SPECS if s.name not in ("resolution", "size")]
+
+    @classmethod
+    def poll(cls, context):
+        if not sea_object.is_sea(context.active_object):
+            cls.poll_message_set("Select a sea to save its settings")
+            return False
+        return True
+
+
+classes = (SEAWATER_OT_apply_preset, SEAWATER_MT_sea_presets, SEAWATER_OT_add_sea_preset)

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Render setup for the sea: EEVEE as the real-time preview, Cycles as the check."""
+from __future__ import annotations
+
+import bpy
+
+from . import render_setup
+
+
+def scene_sun(scene):
+    return next((o for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN"), None)
+
+
+class SEAWATER_OT_setup_render(bpy.types.Operator):
+    """Configure the render engine for the sea (ray tracing, refraction, shadows, samples)"""
+
+    bl_idname = "seawater.setup_render"
+    bl_label = "Set Up Render"
+    bl_options = {"REGISTER", "UNDO"}
+
+    engine: bpy.props.EnumProperty(
+        name="Engine",
+        items=[("EEVEE", "EEVEE Preview", "Real-time preview"), ("CYCLES", "Cycles Check", "Path-traced check")],
+    )
+    samples: bpy.props.IntProperty(name="Samples", default=16, min=1, max=65536)
+
+    def execute(self, context):
+        render_setup.configure(context.scene, self.engine, samples=self.samples, sun=scene_sun(context.scene),
+                               file_format=None)
+        self.report({"INFO"}, f"{self.engine} set up for the sea ({self.samples} samples)")
+        return {"FINISHED"}
+
+
+classes = (SEAWATER_OT_setup_render,)

@@ -1,0 +1,43 @@
+"""Presets and render setup, as the panel's buttons run them."""
+import bpy
+import pytest
+
+from seawater_addon.blender import sea_object, shading
+from seawater_addon.core.params import SeaParams
+from seawater_addon.core.presets import PRESETS
+
+
+@pytest.fixture
+def sea(scene):
+    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=16, waves=4), material=shading.sea_material())
+    bpy.context.view_layer.objects.active = obj
+    return obj
+
+
+@pytest.mark.parametrize("name", list(PRESETS))
+def test_presets_set_the_sea_and_its_colours(sea, name):
+    before = sea_object.evaluated_positions(sea).copy()
+    assert bpy.ops.seawater.apply_preset(name=name) == {"FINISHED"}
+    p = PRESETS[name]
+    assert sea.seawater.wind_speed == pytest.approx(p["sea"]["wind_speed"])
+    assert sea.seawater.resolution == 16  # not part of a preset: the artist's grid stays
+    node = shading.surface_node(sea.active_material)
+    assert tuple(node.inputs["Water Color"].default_value)[:3] == pytest.approx(p["shading"]["water_color"])
+    assert sea_object.evaluated_positions(sea).shape == before.shape
+
+
+def test_preset_poll_says_why(scene):
+    bpy.context.view_layer.objects.active = None
+    assert not bpy.ops.seawater.apply_preset.poll()
+
+
+def test_setup_render_touches_only_what_the_sea_needs(sea, scene):
+    scene.render.resolution_x, scene.render.resolution_y = 1234, 567
+    scene.render.image_settings.file_format = "JPEG"
+    assert bpy.ops.seawater.setup_render(engine="CYCLES", samples=24) == {"FINISHED"}
+    assert scene.render.engine == "CYCLES" and scene.cycles.samples == 24
+    assert bpy.ops.seawater.setup_render(engine="EEVEE", samples=8) == {"FINISHED"}
+    assert scene.render.engine == "BLENDER_EEVEE" and scene.eevee.taa_render_samples == 8
+    assert scene.eevee.use_raytracing
+    assert (scene.render.resolution_x, scene.render.resolution_y) == (1234, 567)
+    assert scene.render.image_settings.file_format == "JPEG"
