@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import bpy
 
-from . import fast_playback, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
+from . import caustics_floor, fast_playback, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
 
 MODULES = (props, ops_sea, ops_presets, ops_normal_map, ops_render, panels)
 
@@ -18,9 +18,11 @@ def register():
         bpy.utils.register_class(cls)
     props.register_pointers()
     fast_playback.register_handlers()
+    caustics_floor.register_handlers()
 
 
 def unregister():
+    caustics_floor.unregister_handlers()
     fast_playback.unregister_handlers()
     props.unregister_pointers()
     for cls in reversed(all_classes()):

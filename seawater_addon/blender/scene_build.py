@@ -8,7 +8,7 @@ import bpy
 from mathutils import Vector
 
 from ..core.scene_file import SceneSpec
-from . import render_setup, sea_object, shading, sphere
+from . import caustics_floor, render_setup, sea_object, shading, sphere
 
 
 def sun_vector(elevation_deg, azimuth_deg):
@@ -63,7 +63,10 @@ def _fill(scene, spec: SceneSpec):
         mat = shading.sea_material(spec.sea, spec.shading, sun=sun, name=spec.name + " Sea", scene=scene)
         sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)
     if spec.floor["enabled"]:
-        _floor(scene, spec)
+        floor = _floor(scene, spec)
+        if spec.floor["caustics"]:
+            caustics_floor.attach(scene, floor, spec.sea, sun, spec.floor["caustics_tile"], spec.floor["caustics_size"],
+                                  spec.shading["ior"])
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
     render_setup.configure(scene, r["engine"], samples=r["samples"], resolution=r["resolution"],

@@ -51,6 +51,9 @@ SECTIONS = {
         Spec("enabled", bool, False, doc="Add a flat sea floor (shallow water, caustics)"),
         Spec("depth", float, 4.0, 0.0, 1e4, lo_open=True, doc="Depth of the floor below the mean surface, metres"),
         Spec("color", tuple, (0.62, 0.55, 0.42), length=3, doc="Floor albedo (sand), linear RGB"),
+        Spec("caustics", bool, False, doc="Project the sea's caustics onto the floor"),
+        Spec("caustics_tile", float, 16.0, 0.5, 1000.0, doc="Period of the caustic pattern, metres"),
+        Spec("caustics_size", int, 256, 8, 4096, doc="Pixels per side of the caustics image"),
     ),
     "sphere": (
         Spec("enabled", bool, False, doc="Add a UV sphere shaded with the sphere-disc normal map"),

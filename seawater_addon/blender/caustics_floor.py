@@ -1,0 +1,102 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Caustics projected onto a sea floor: a tileable intensity image, updated per frame.
+
+The pattern is computed by core.caustics from a tiled wave set of the sea's own spectrum, wind
+and seed over ``tile`` metres (the short waves that focus light), refracted towards the sun
+object's actual direction, and multiplies the floor's albedo in both engines. A frame-change
+handler refreshes it; the image is packed, so a saved file renders the last computed pattern.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, replace
+
+import bpy
+import numpy as np
+from bpy.app.handlers import persistent
+
+from ..core import waves as W
+from ..core.caustics import caustics
+from ..core.params import SeaParams
+
+KEY = "seawater_caustics"
+
+
+def caustic_waves(sea: SeaParams, tile: float, size: int) -> W.WaveSet:
+    params = replace(sea, tile=True, size=tile, max_wavelength=tile, min_wavelength=2.0 * tile / size,
+                     resolution=size + 1, waves=max(sea.waves, 32), loop_period=0.0)
+    return W.make_waves_cached(params)
+
+
+def _world(obj):
+    """The object's world matrix, also before any depsgraph has evaluated a new scene."""
+    return obj.matrix_basis if obj.parent is None else obj.matrix_world
+
+
+def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333):
+    """Give ``floor`` (a flat plane at its depth) a caustics image driven by the sea and sun."""
+    img = bpy.data.images.new(floor.name + " Caustics", size, size, float_buffer=True, is_data=True)
+    img.colorspace_settings.name = "Non-Color"
+    mat = floor.active_material
+    nt = mat.node_tree
+    bsdf = nt.nodes["Principled BSDF"]
+    albedo = tuple(bsdf.inputs["Base Color"].default_value)
+    coords = nt.nodes.new("ShaderNodeTexCoord")
+    mapping = nt.nodes.new("ShaderNodeMapping")
+    mapping.inputs["Scale"].default_value = (1.0 / tile, 1.0 / tile, 1.0)
+    mapping.inputs["Location"].default_value = (0.5, 0.5, 0.0)  # tile origin at -tile/2
+    tex = nt.nodes.new("ShaderNodeTexImage")
+    tex.name = "Caustics"
+    tex.image = img
+    tex.extension = "REPEAT"
+    mix = nt.nodes.new("ShaderNodeMix")
+    mix.data_type = "RGBA"
+    mix.blend_type = "MULTIPLY"
+    next(s for s in mix.inputs if s.identifier == "Factor_Float").default_value = 1.0
+    next(s for s in mix.inputs if s.identifier == "A_Color").default_value = albedo
+    nt.links.new(coords.outputs["Object"], mapping.inputs["Vector"])
+    nt.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
+    nt.links.new(tex.outputs["Color"], next(s for s in mix.inputs if s.identifier == "B_Color"))
+    nt.links.new(next(s for s in mix.outputs if s.identifier == "Result_Color"), bsdf.inputs["Base Color"])
+    floor[KEY] = json.dumps({"sea": asdict(sea), "sun": sun.name, "tile": tile, "size": size, "ior": ior,
+                             "image": img.name})
+    update(floor, scene)
+    return img
+
+
+def update(floor, scene):
+    cfg = json.loads(floor[KEY])
+    sea = SeaParams(**cfg["sea"])
+    sun = scene.objects.get(cfg["sun"])
+    img = bpy.data.images.get(cfg["image"])
+    if sun is None or img is None:
+        return
+    L = np.array(_world(sun).col[2][:3])
+    if L[2] <= 0.01:
+        intensity = np.zeros((cfg["size"], cfg["size"]), np.float32)  # the sun is down: no caustics
+    else:
+        t = W.sim_time(sea, scene.frame_current / (scene.render.fps / scene.render.fps_base))
+        depth = -_world(floor).translation.z
+        intensity = caustics(caustic_waves(sea, cfg["tile"], cfg["size"]), cfg["tile"], t, L, max(depth, 1e-3),
+                             cfg["size"], chop=sea.choppiness, ior=cfg["ior"])
+    rgba = np.ones((cfg["size"], cfg["size"], 4), np.float32)
+    rgba[..., :3] = intensity[..., None]  # rows along +y: Blender's bottom-up image order
+    img.pixels.foreach_set(rgba.ravel())
+    img.update()
+
+
+@persistent
+def on_frame_change(scene, depsgraph=None):
+    for obj in scene.objects:
+        if KEY in obj:
+            update(obj, scene)
+
+
+def register_handlers():
+    if on_frame_change not in bpy.app.handlers.frame_change_post:
+        bpy.app.handlers.frame_change_post.append(on_frame_change)
+
+
+def unregister_handlers():
+    while on_frame_change in bpy.app.handlers.frame_change_post:
+        bpy.app.handlers.frame_change_post.remove(on_frame_change)
