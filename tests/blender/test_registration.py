@@ -11,19 +11,27 @@ def registered_names():
     return sorted(c for c in dir(bpy.types) if c.startswith("SEAWATER_"))
 
 
+def our_handlers():
+    return [h for hs in (bpy.app.handlers.frame_change_post, bpy.app.handlers.load_post) for h in hs
+            if h.__module__.startswith("seawater_addon")]
+
+
 def test_register_unregister_cycles_leave_nothing_behind():
     classes = registered_names()
     assert "SEAWATER_PT_main" in classes
     groups = len(bpy.data.node_groups)
-    handlers = len(bpy.app.handlers.frame_change_post)
+    ours = our_handlers()
+    assert len(ours) == 2  # fast playback and floor caustics
     for _ in range(100):
         seawater_addon.unregister()
-        assert registered_names() == []
-        assert "seawater" not in bpy.types.Object.bl_rna.properties
-        assert "seawater" not in bpy.types.Scene.bl_rna.properties
-        assert len(bpy.app.handlers.frame_change_post) == handlers - 1
-        seawater_addon.register()
-    assert len(bpy.app.handlers.frame_change_post) == handlers
+        try:
+            assert registered_names() == []
+            assert "seawater" not in bpy.types.Object.bl_rna.properties
+            assert "seawater" not in bpy.types.Scene.bl_rna.properties
+            assert our_handlers() == []
+        finally:
+            seawater_addon.register()
+    assert our_handlers() == ours
     assert registered_names() == classes
     assert len(bpy.data.node_groups) == groups  # registering builds no data
 
