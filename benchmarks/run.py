@@ -27,6 +27,10 @@ def markdown(data):
     for r in data["sea_eval"]:
         out.append(f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} | "
                    f"{r['normals_ms']:.1f} | {r['ocean_ms']:.1f} | {r['nodes_vs_ocean']:.2f}x | {r['numpy_vs_ocean']:.2f}x |")
+    out += ["", "The paper's pure height field (choppiness 0: no horizontal offset, no Jacobian):", "",
+            "| vertices | waves | Geometry Nodes (ms) | numpy playback (ms) |", "|---|---|---|---|"]
+    out += [f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} |"
+            for r in data["sea_eval_height_field"]]
     out += ["", "## Figure 9: frames per second against grid points", "", "![Figure 9](figure9.png)", "",
             "| points | Geometry Nodes FPS | numpy FPS | Ocean modifier FPS |", "|---|---|---|---|"]
     for r in data["figure9"]:

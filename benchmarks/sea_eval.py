@@ -30,11 +30,11 @@ def frame_cost(scene, repeats=5):
     return median_ms(lambda: scene.frame_set(next(it)), repeats=repeats)
 
 
-def ours(scene, resolution, waves, playback="NODES"):
+def ours(scene, resolution, waves, playback="NODES", choppiness=0.5):
     """Frame cost of our sea with its Geometry Nodes or its numpy playback."""
     _clear()
     obj = sea_object.create_sea(scene.collection, SeaParams(resolution=resolution, waves=waves, size=200.0,
-                                                            choppiness=0.5))
+                                                            choppiness=choppiness))
     obj.seawater.playback = playback
     ms = frame_cost(scene)
     shown = fast_playback.preview_of(obj) if playback == "NUMPY" else obj
@@ -88,8 +88,16 @@ def run(quick=False):
             print(f"{g_n:8d} vertices K={k:3d}: nodes {g_ms:7.1f} ms | numpy playback {f_ms:6.1f} ms "
                   f"(+{normals_ms:5.1f} ms if normals are drawn) | Ocean modifier {o_ms:7.1f} ms | "
                   f"Ocean/nodes {o_ms / g_ms:5.2f}x, Ocean/numpy {o_ms / f_ms:6.2f}x")
+    # The paper's pure height field (choppiness 0) needs one field instead of six.
+    pure = []
+    for n in sizes:
+        for k in ks:
+            g_ms, g_n, _ = ours(scene, n, k, "NODES", choppiness=0.0)
+            f_ms, _, _ = ours(scene, n, k, "NUMPY", choppiness=0.0)
+            pure.append({"vertices": g_n, "waves": k, "nodes_ms": g_ms, "numpy_ms": f_ms})
+            print(f"{g_n:8d} vertices K={k:3d}, choppiness 0: nodes {g_ms:7.1f} ms | numpy playback {f_ms:6.1f} ms")
     _clear()
-    return {"machine": machine(), "sea_eval": rows}
+    return {"machine": machine(), "sea_eval": rows, "sea_eval_height_field": pure}
 
 
 if __name__ == "__main__":

@@ -90,13 +90,3 @@ def on_frame_change(scene, depsgraph=None):
     for obj in scene.objects:
         if KEY in obj:
             update(obj, scene)
-
-
-def register_handlers():
-    if on_frame_change not in bpy.app.handlers.frame_change_post:
-        bpy.app.handlers.frame_change_post.append(on_frame_change)
-
-
-def unregister_handlers():
-    while on_frame_change in bpy.app.handlers.frame_change_post:
-        bpy.app.handlers.frame_change_post.remove(on_frame_change)

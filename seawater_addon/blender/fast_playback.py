@@ -109,9 +109,13 @@ def update(obj, scene):
     waves = W.as_stored(W.make_waves_cached(params))
     xs = W.grid_coordinates(params.size, n)
     t = W.sim_time(params, scene.frame_current / (scene.render.fps / scene.render.fps_base))
-    # (dx, dy, H) interleaved is the displacement vector: one matrix product, added in place.
-    pos = W.evaluate_grid_interleaved(waves, xs, xs, t, params.choppiness, ("dx", "dy", "height"), np.float32)
-    np.add(pos, _rest(params.size, n), out=pos)
+    if params.choppiness > 0:
+        # (dx, dy, H) interleaved is the displacement vector: one matrix product, added in place.
+        pos = W.evaluate_grid_interleaved(waves, xs, xs, t, params.choppiness, ("dx", "dy", "height"), np.float32)
+        np.add(pos, _rest(params.size, n), out=pos)
+    else:  # the paper's pure height field: one field, a third of the work
+        pos = _rest(params.size, n).copy()
+        pos[:, :, 2] = W.evaluate_grid_interleaved(waves, xs, xs, t, 0.0, ("height",), np.float32)[:, :, 0]
     me = prev.data
     me.attributes["position"].data.foreach_set("vector", pos.ravel())
     me.attributes[node_groups.sea.ATTR_HEIGHT].data.foreach_set("value", np.ascontiguousarray(pos[:, :, 2]).ravel())
@@ -128,13 +132,3 @@ def on_frame_change(scene, depsgraph=None):
     for obj in scene.objects:
         if obj.type == "MESH" and obj.seawater.is_sea and obj.seawater.playback == "NUMPY":
             update(obj, scene)
-
-
-def register_handlers():
-    if on_frame_change not in bpy.app.handlers.frame_change_post:
-        bpy.app.handlers.frame_change_post.append(on_frame_change)
-
-
-def unregister_handlers():
-    while on_frame_change in bpy.app.handlers.frame_change_post:
-        bpy.app.handlers.frame_change_post.remove(on_frame_change)

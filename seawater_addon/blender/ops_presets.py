@@ -23,7 +23,7 @@ def apply_preset(obj, name):
         shading.apply_shading(obj.active_material, check_shading(p["shading"]), only=p["shading"])
 
 
-class SEAWATER_OT_apply_preset(bpy.types.Operator):
+class SEAWATER_OT_apply_preset(sea_object.ActiveSeaPoll, bpy.types.Operator):
     """Apply a built-in sea preset to the active sea"""
 
     bl_idname = "seawater.apply_preset"
@@ -34,12 +34,7 @@ class SEAWATER_OT_apply_preset(bpy.types.Operator):
         name="Preset", items=[(k, k.replace("_", " ").title(), v["description"]) for k, v in PRESETS.items()]
     )
 
-    @classmethod
-    def poll(cls, context):
-        if not sea_object.is_sea(context.active_object):
-            cls.poll_message_set("Select a sea to apply a preset to")
-            return False
-        return True
+    poll_message = "Select a sea to apply a preset to"
 
     def execute(self, context):
         try:
@@ -63,7 +58,7 @@ class SEAWATER_MT_sea_presets(bpy.types.Menu):
         bpy.types.Menu.draw_preset(self, context)  # the artist's saved presets
 
 
-class SEAWATER_OT_add_sea_preset(AddPresetBase, bpy.types.Operator):
+class SEAWATER_OT_add_sea_preset(sea_object.ActiveSeaPoll, AddPresetBase, bpy.types.Operator):
     """Save the active sea's settings as a preset (or remove one)"""
 
     bl_idname = "seawater.add_sea_preset"
@@ -72,13 +67,7 @@ class SEAWATER_OT_add_sea_preset(AddPresetBase, bpy.types.Operator):
     preset_subdir = SUBDIR
     preset_defines = ["sea = bpy.context.active_object.seawater"]
     preset_values = [f"sea.{s.name}" for s in SEA_SPECS if s.name not in ("resolution", "size")]
-
-    @classmethod
-    def poll(cls, context):
-        if not sea_object.is_sea(context.active_object):
-            cls.poll_message_set("Select a sea to save its settings")
-            return False
-        return True
+    poll_message = "Select a sea to save its settings"
 
 
 classes = (SEAWATER_OT_apply_preset, SEAWATER_MT_sea_presets, SEAWATER_OT_add_sea_preset)

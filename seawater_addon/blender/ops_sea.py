@@ -52,19 +52,12 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
         return {"FINISHED"}
 
 
-class SEAWATER_OT_update_sea(bpy.types.Operator):
+class SEAWATER_OT_update_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
     """Rebuild the active sea's waves from its settings"""
 
     bl_idname = "seawater.update_sea"
     bl_label = "Update Sea"
     bl_options = {"REGISTER", "UNDO"}
-
-    @classmethod
-    def poll(cls, context):
-        if not sea_object.is_sea(context.active_object):
-            cls.poll_message_set("The active object is not a sea")
-            return False
-        return True
 
     def execute(self, context):
         obj = context.active_object

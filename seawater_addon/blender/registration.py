@@ -7,6 +7,8 @@ import bpy
 from . import caustics_floor, fast_playback, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
 
 MODULES = (props, ops_sea, ops_presets, ops_normal_map, ops_render, panels)
+# Per-frame work that only runs with the add-on: fast viewport playback and floor caustics.
+FRAME_HANDLERS = (fast_playback.on_frame_change, caustics_floor.on_frame_change)
 
 
 def all_classes():
@@ -17,13 +19,15 @@ def register():
     for cls in all_classes():
         bpy.utils.register_class(cls)
     props.register_pointers()
-    fast_playback.register_handlers()
-    caustics_floor.register_handlers()
+    for fn in FRAME_HANDLERS:
+        if fn not in bpy.app.handlers.frame_change_post:
+            bpy.app.handlers.frame_change_post.append(fn)
 
 
 def unregister():
-    caustics_floor.unregister_handlers()
-    fast_playback.unregister_handlers()
+    for fn in FRAME_HANDLERS:
+        while fn in bpy.app.handlers.frame_change_post:
+            bpy.app.handlers.frame_change_post.remove(fn)
     props.unregister_pointers()
     for cls in reversed(all_classes()):
         bpy.utils.unregister_class(cls)

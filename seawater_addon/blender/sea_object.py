@@ -39,6 +39,19 @@ def is_sea(obj) -> bool:
     return obj is not None and obj.type == "MESH" and obj.seawater.is_sea and MODIFIER in obj.modifiers
 
 
+class ActiveSeaPoll:
+    """Operator mixin: runs only on an active sea, and says so when greyed out."""
+
+    poll_message = "The active object is not a sea"
+
+    @classmethod
+    def poll(cls, context):
+        if not is_sea(context.active_object):
+            cls.poll_message_set(cls.poll_message)
+            return False
+        return True
+
+
 def write_wave_table(mesh, waves: W.WaveSet):
     """One vertex per wave carrying the wave's columns as float point attributes."""
     mesh.clear_geometry()

@@ -170,3 +170,13 @@ def test_fast_playback_writes_the_same_surface_as_the_nodes(scene):
     assert np.max(np.abs(sea_object.evaluated_positions(prev) - reference(sea_object.params_of(obj), 30)[0])) < 1e-4
     obj.seawater.playback = "NODES"
     assert fast_playback.preview_of(obj) is None and obj.modifiers["SeaWater"].show_viewport
+
+
+def test_fast_playback_of_the_pure_height_field(scene):
+    from seawater_addon.blender import fast_playback
+
+    obj = add(scene, waves=16, resolution=48, choppiness=0.0, seed=5)
+    obj.seawater.playback = "NUMPY"
+    scene.frame_set(9)
+    fast = sea_object.evaluated_positions(fast_playback.preview_of(obj))
+    assert np.max(np.abs(fast - reference(sea_object.params_of(obj), 9)[0])) < 1e-4
