@@ -24,14 +24,15 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
-def _positive_int(name, lo, hi):
+def _positive_int(lo, hi):
+    # argparse prefixes the message with "argument --flag: "
     def parse(text):
         try:
             v = int(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer {lo}..{hi}, got {text!r}") from None
+            raise argparse.ArgumentTypeError(f"expected an integer {lo}..{hi}, got {text!r}") from None
         if not lo <= v <= hi:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer {lo}..{hi}, got {v}")
+            raise argparse.ArgumentTypeError(f"expected an integer {lo}..{hi}, got {v}")
         return v
 
     return parse
@@ -40,12 +41,9 @@ def _positive_int(name, lo, hi):
 def _spec_arg(spec):
     def parse(text):
         try:
-            value = spec.kind(text)
-            return spec.check(value, "--")
-        except (ValueError, ParameterError) as e:
-            raise argparse.ArgumentTypeError(
-                str(e) if isinstance(e, ParameterError) else f"--{spec.name}: expected {spec.describe()}, got {text!r}"
-            ) from None
+            return spec.check(spec.kind(text))
+        except (ValueError, ParameterError):
+            raise argparse.ArgumentTypeError(f"expected {spec.describe()}, got {text!r}") from None
 
     return parse
 
@@ -61,7 +59,7 @@ def build_parser():
     r.add_argument("--chunk", help="i/n: render only the i-th of n equal parts of the frames (render farms)")
     r.add_argument("--out", default="out", help="output folder (default: out)")
     r.add_argument("--resolution", help="WxH, e.g. 640x360")
-    r.add_argument("--samples", type=_positive_int("--samples", 1, 65536), help="samples per pixel")
+    r.add_argument("--samples", type=_positive_int(1, 65536), help="samples per pixel")
     r.add_argument("--format", type=str.upper, choices=["PNG", "EXR"], help="override [render] format")
     r.add_argument("--overwrite", action="store_true", help="re-render frames that already exist")
     r.add_argument("--save-blend", metavar="FILE", help="also save the built scene as a .blend (renders without the add-on)")
@@ -72,7 +70,7 @@ def build_parser():
     f.add_argument("--out", default="out/figures", help="output folder (default: out/figures)")
     f.add_argument("--engines", default="eevee,cycles", help="comma-separated engines (default: eevee,cycles)")
     f.add_argument("--resolution", help="WxH for every figure")
-    f.add_argument("--samples", type=_positive_int("--samples", 1, 65536), help="samples per pixel")
+    f.add_argument("--samples", type=_positive_int(1, 65536), help="samples per pixel")
 
     n = sub.add_parser("normal-map", help="write the sphere-disc normal map",
                        description="Write the paper's TexGenSphereNormalMap texture (PNG or EXR).")

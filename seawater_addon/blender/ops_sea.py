@@ -5,7 +5,7 @@ from __future__ import annotations
 import bpy
 
 from ..core.params import SEA, ParameterError, SeaParams
-from . import sea_object
+from . import sea_object, shading
 from .props import blender_property
 
 
@@ -39,8 +39,6 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
                 size=self.size, resolution=self.resolution, waves=self.waves,
                 spectrum=self.spectrum, wind_speed=self.wind_speed, seed=self.seed,
             )
-            from . import shading
-
             obj = sea_object.create_sea(context.collection, params, material=shading.sea_material())
         except ParameterError as e:
             self.report({"ERROR"}, str(e))

@@ -36,11 +36,11 @@ def test_help_lists_the_commands(root):
     [
         (["render", "sample_scenes/default.toml", "--engine", "luxcore"], "--engine: invalid choice"),
         (["render", "sample_scenes/default.toml", "--frames", "9-3"], "--frames: expected A-B with A <= B"),
-        (["render", "sample_scenes/default.toml", "--samples", "0"], "--samples must be an integer 1..65536"),
+        (["render", "sample_scenes/default.toml", "--samples", "0"], "argument --samples: expected an integer 1..65536, got 0"),
         (["render", "sample_scenes/default.toml", "--resolution", "wide"], "--resolution: expected WxH"),
         (["render", "nowhere.toml"], "nowhere.toml: cannot read the scene file"),
-        (["normal-map", "--bump-radius", "-1", "-o", "x.png"], "--bump_radius: expected a number > 0"),
-        (["normal-map", "--size", "0", "-o", "x.png"], "--size: expected an integer >= 1"),
+        (["normal-map", "--bump-radius", "-1", "-o", "x.png"], "argument --bump-radius: expected a number > 0"),
+        (["normal-map", "--size", "0", "-o", "x.png"], "argument --size: expected an integer >= 1"),
         (["frobnicate"], "invalid choice"),
     ],
 )

@@ -146,7 +146,7 @@ def test_a_failure_half_way_leaves_no_half_built_sea(scene, monkeypatch):
     assert counts() == before
 
 
-def test_add_sea_operator_and_undo_safe_defaults(scene):
+def test_add_sea_operator_creates_a_shaded_sea(scene):
     assert bpy.ops.seawater.add_sea(resolution=32, waves=4) == {"FINISHED"}
     obj = bpy.context.active_object
     assert sea_object.is_sea(obj) and obj.seawater.resolution == 32
