@@ -148,6 +148,9 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     _link(nt, nmap.outputs["Normal"], group.inputs["Normal"])
 
     apply_shading(mat, shading)
+    # Cycles: the highlight is emission, but the sea must not become a mesh light of a million
+    # triangles (that doubled the render time); it shows the emission without sampling it.
+    mat.cycles.emission_sampling = "NONE"
     # EEVEE: ray-traced refraction through the surface, like Cycles' refraction rays.
     mat.surface_render_method = "DITHERED"
     mat.use_raytrace_refraction = True
