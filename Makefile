@@ -19,7 +19,7 @@ VALID_TAGS  := --valid-tags $(BPY_SCRIPTS)/modules/_bpy_internal/extensions/tags
 VERSION     := $(shell sed -n 's/^version = "\(.*\)"/\1/p' blender_manifest.toml)
 ZIP         := dist/seawater-$(VERSION).zip
 
-.PHONY: venv render test test-fast extension validate bench figures clean
+.PHONY: venv render test test-fast extension validate bench figures reliability clean
 
 venv: $(STAMP)
 
@@ -57,3 +57,7 @@ figures: $(STAMP)
 
 clean:
 	rm -rf out dist .pytest_cache
+
+## The suite again, writing what the robustness tests tried into docs/reliability.md.
+reliability: $(STAMP)
+	$(PY) -m pytest tests --reliability-report docs/reliability.md

@@ -31,15 +31,10 @@ def run(quick=False):
         print(f"{n}^2: per-texel get_color loop {loop_ms:8.0f} ms, vectorised {np_ms:6.1f} ms: {loop_ms / np_ms:6.0f}x")
     big = 2048 if quick else 4096
     with tempfile.TemporaryDirectory() as d:
-        t0 = time.perf_counter()
         px = gen.image(big)
-        gen_ms = (time.perf_counter() - t0) * 1000
-        t0 = time.perf_counter()
-        images.write_image(Path(d) / "m.exr", px, depth="half")
-        exr_ms = (time.perf_counter() - t0) * 1000
-        t0 = time.perf_counter()
-        images.write_image(Path(d) / "m.png", px, depth="16")
-        png_ms = (time.perf_counter() - t0) * 1000
+        gen_ms = median_ms(lambda: gen.image(big), repeats=3)
+        exr_ms = median_ms(lambda: images.write_image(Path(d) / "m.exr", px, depth="half", overwrite=True), repeats=3)
+        png_ms = median_ms(lambda: images.write_image(Path(d) / "m.png", px, depth="16", overwrite=True), repeats=1)
     for r in rows:
         print(f"{r['size']}^2 vectorised: {r['numpy_ms']:7.1f} ms")
     print(f"{big}^2: generate {gen_ms:.0f} ms + half EXR {exr_ms:.0f} ms = {gen_ms + exr_ms:.0f} ms "

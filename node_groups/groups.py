@@ -43,23 +43,36 @@ def get_or_create_tree(name: str, tree_type: str, version: int):
         return tree, False
     if tree is None:
         tree = bpy.data.node_groups.new(name, tree_type)
-    tree.nodes.clear()
-    tree.interface.clear()
+    tree.nodes.clear()  # the interface is reconciled by add_interface, keeping socket identities
     tree[VERSION_KEY] = version
     return tree, True
 
 
 def add_interface(tree, inputs, outputs):
-    """Declare sockets; ``inputs`` rows are (name, kind, default[, min, max])."""
-    for row in inputs:
+    """Make the group's sockets exactly these; ``inputs`` rows are (name, kind, default[, min, max]).
+
+    Sockets that already exist with the same name and type are kept (with their identifiers),
+    so modifiers and materials using a rebuilt group keep their values and links.
+    """
+    wanted = [(row, "INPUT") for row in inputs] + [((name, kind, None), "OUTPUT") for name, kind in outputs]
+    existing = {(i.name, i.in_out, i.socket_type): i for i in tree.interface.items_tree if i.item_type == "SOCKET"}
+    keep = []
+    for row, in_out in wanted:
         name, kind, default = row[:3]
-        s = tree.interface.new_socket(name, in_out="INPUT", socket_type=_SOCKET[kind])
+        s = existing.pop((name, in_out, _SOCKET[kind]), None)
+        if s is None:
+            s = tree.interface.new_socket(name, in_out=in_out, socket_type=_SOCKET[kind])
         if default is not None:
             s.default_value = default
         if len(row) > 3:
             s.min_value, s.max_value = row[3], row[4]
-    for name, kind in outputs:
-        tree.interface.new_socket(name, in_out="OUTPUT", socket_type=_SOCKET[kind])
+        keep.append(s)
+    for s in existing.values():
+        tree.interface.remove(s)
+    # Declared order, outputs first as Blender keeps them (the geometry input must lead its kind).
+    ordered = [s for s in keep if s.in_out == "OUTPUT"] + [s for s in keep if s.in_out == "INPUT"]
+    for i, s in enumerate(ordered):
+        tree.interface.move(s, i)
 
 
 def socket_identifier(tree, name: str, in_out: str = "INPUT") -> str:

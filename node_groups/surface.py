@@ -21,7 +21,7 @@ from .expr import Sock, dot, equal, maximum, normalize, scale, splat, vexp, vmix
 from .groups import add_interface, get_or_create_tree
 
 NAME = "SeaWater Surface"
-VERSION = 3
+VERSION = 4
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9}
@@ -47,7 +47,9 @@ INPUTS = (
     ("Foam Color", "COLOR", (0.9, 0.92, 0.92, 1.0)),
     ("Debug", "INT", 0, 0, 9),
 )
-OUTPUTS = (("Shader", "SHADER"), ("Debug", "SHADER"))
+# Terms also available as plain values, for AOV passes (compiled only where something uses them).
+PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
+OUTPUTS = (("Shader", "SHADER"), ("Debug", "SHADER"), *PASSES)
 
 
 def ensure():
@@ -145,6 +147,8 @@ def _build(tree):
     gout = b.node("NodeGroupOutput", depth=d + 7)
     b.link(foam_mix.outputs["Shader"], gout.inputs["Shader"])
     b.link(debug.outputs["Emission"], gout.inputs["Debug"])
+    for (name, _kind), term in zip(PASSES, (F, D, G, spec, R, T)):
+        b.link(term.socket, gout.inputs[name])
     return tree
 
 

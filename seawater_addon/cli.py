@@ -61,6 +61,8 @@ def build_parser():
     r.add_argument("--resolution", help="WxH, e.g. 640x360")
     r.add_argument("--samples", type=_positive_int(1, 65536), help="samples per pixel")
     r.add_argument("--format", type=str.upper, choices=["PNG", "EXR"], help="override [render] format")
+    r.add_argument("--passes", action="store_true",
+                   help="with --format exr: a multilayer EXR with the light model's terms (F, D, G, specular, R, T)")
     r.add_argument("--overwrite", action="store_true", help="re-render frames that already exist")
     r.add_argument("--save-blend", metavar="FILE", help="also save the built scene as a .blend (renders without the add-on)")
 
@@ -104,6 +106,8 @@ def cmd_render(args):
             render["resolution"] = F.parse_resolution(args.resolution)
         if args.samples:
             render["samples"] = args.samples
+        if args.passes and render["format"] != "EXR":
+            raise ParameterError("--passes: needs EXR output (--format exr or [render] format = \"EXR\")")
         first, last = (F.parse_frames(args.frames) if args.frames else (render["frame_start"], render["frame_end"]))
         chunk = F.parse_chunk(args.chunk) if args.chunk else (1, 1)
         render["frame_start"], render["frame_end"] = first, last
@@ -124,6 +128,12 @@ def cmd_render(args):
     except ParameterError as e:
         return _fail(str(e))
     session.make_current(scene)
+    if args.passes:
+        from .blender import shading
+
+        for mat in {o.active_material for o in scene.objects if shading.surface_node(o.active_material)}:
+            shading.add_passes(mat, scene.view_layers[0])
+        scene.render.image_settings.media_type = "MULTI_LAYER_IMAGE"  # Blender 5.0's multilayer EXR
     if args.save_blend:
         session.save_blend(scene, args.save_blend)
         print(f"saved {args.save_blend}")

@@ -26,9 +26,13 @@ class BatchResult:
 def render_still(scene, path: Path):
     """Render the scene's current frame and write it to ``path`` atomically."""
     tmp = partial_path(path)
-    bpy.ops.render.render(scene=scene.name)
-    result = bpy.data.images["Render Result"]
-    result.save_render(str(tmp), scene=scene)
+    # Blender writes the file itself (write_still), so multilayer EXRs carry every pass.
+    old = scene.render.filepath, scene.render.use_file_extension
+    scene.render.filepath, scene.render.use_file_extension = str(tmp), False
+    try:
+        bpy.ops.render.render(scene=scene.name, write_still=True)
+    finally:
+        scene.render.filepath, scene.render.use_file_extension = old
     if not tmp.is_file():
         raise RuntimeError(f"Blender wrote no image to {tmp}")
     os.replace(tmp, path)

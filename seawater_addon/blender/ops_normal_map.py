@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import bpy
+import numpy as np
 
 from ..core.normalmap import TexGenSphereNormalMap
 from ..core.params import ParameterError
@@ -11,12 +12,12 @@ from . import images
 IMAGE_NAME = "SeaWater Sphere Normal Map"
 
 
-def generate(resolution, bump_radius, size, path="", overwrite=False, pack=True):
+def generate(resolution, bump_radius, size, path="", overwrite=False, pack=True, pixels=None):
     """Build the sphere-disc map; write it to ``path`` when given; return the bpy image."""
     gen = TexGenSphereNormalMap(resolution, bump_radius)
     if path:
         images.check_output(path, overwrite, "file")
-    pixels = gen.image(size, size)
+    pixels = gen.image(size, size) if pixels is None else pixels
     if path:
         images.write_image(path, pixels, overwrite=overwrite, label="file")
         return images.load_data_image(path, IMAGE_NAME, pack=pack)
@@ -32,16 +33,65 @@ class SEAWATER_OT_generate_normal_map(bpy.types.Operator):
 
     overwrite: bpy.props.BoolProperty(name="Overwrite", description="Replace an existing file", default=False)
 
-    def execute(self, context):
+    BAND = 256  # rows per modal step: progress moves and Esc is heard while a big map builds
+
+    def _settings(self, context):
         s = context.scene.seawater
         path = bpy.path.abspath(s.normal_map_path) if s.normal_map_path else ""
+        return s.normal_map_resolution, s.normal_map_bump_radius, s.normal_map_size, path
+
+    def _finish(self, context, pixels=None):
+        res, radius, size, path = self._settings(context)
         try:
-            img = generate(s.normal_map_resolution, s.normal_map_bump_radius, s.normal_map_size, path, self.overwrite)
+            img = generate(res, radius, size, path, self.overwrite, pixels=pixels)
         except ParameterError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
         self.report({"INFO"}, f"Normal map {img.name} ({img.size[0]}x{img.size[1]})")
         return {"FINISHED"}
+
+    def execute(self, context):  # scripts and background mode: all at once
+        return self._finish(context)
+
+    def invoke(self, context, event):
+        res, radius, size, path = self._settings(context)
+        try:
+            self._gen = TexGenSphereNormalMap(res, radius)
+            if path:
+                images.check_output(path, self.overwrite, "file")
+        except ParameterError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        if size <= self.BAND:
+            return self._finish(context)
+        self._size, self._row = size, 0
+        self._pixels = np.empty((size, size, 3), np.float32)
+        wm = context.window_manager
+        wm.progress_begin(0, size)
+        self._timer = wm.event_timer_add(0.01, window=context.window)
+        wm.modal_handler_add(self)
+        return {"RUNNING_MODAL"}
+
+    def modal(self, context, event):
+        wm = context.window_manager
+        if event.type == "ESC":
+            self._end(wm)
+            self.report({"WARNING"}, "Normal map cancelled; nothing was written")
+            return {"CANCELLED"}
+        if event.type != "TIMER":
+            return {"PASS_THROUGH"}
+        r1 = min(self._row + self.BAND, self._size)
+        self._pixels[self._row:r1] = self._gen.rows(self._size, self._size, self._row, r1)
+        self._row = r1
+        wm.progress_update(r1)
+        if r1 < self._size:
+            return {"RUNNING_MODAL"}
+        self._end(wm)
+        return self._finish(context, self._pixels)
+
+    def _end(self, wm):
+        wm.event_timer_remove(self._timer)
+        wm.progress_end()
 
 
 classes = (SEAWATER_OT_generate_normal_map,)

@@ -4,11 +4,16 @@ from __future__ import annotations
 
 import bpy
 
-from . import caustics_floor, fast_playback, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
+from . import caustics_floor, fast_playback, migrate, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
 
 MODULES = (props, ops_sea, ops_presets, ops_normal_map, ops_render, panels)
-# Per-frame work that only runs with the add-on: fast viewport playback and floor caustics.
-FRAME_HANDLERS = (fast_playback.on_frame_change, caustics_floor.on_frame_change)
+# Work that only runs with the add-on: fast viewport playback and floor caustics per frame,
+# and rebuilding older node groups when a file loads.
+HANDLERS = (
+    (bpy.app.handlers.frame_change_post, fast_playback.on_frame_change),
+    (bpy.app.handlers.frame_change_post, caustics_floor.on_frame_change),
+    (bpy.app.handlers.load_post, migrate.on_load),
+)
 
 
 def all_classes():
@@ -19,15 +24,15 @@ def register():
     for cls in all_classes():
         bpy.utils.register_class(cls)
     props.register_pointers()
-    for fn in FRAME_HANDLERS:
-        if fn not in bpy.app.handlers.frame_change_post:
-            bpy.app.handlers.frame_change_post.append(fn)
+    for handlers, fn in HANDLERS:
+        if fn not in handlers:
+            handlers.append(fn)
 
 
 def unregister():
-    for fn in FRAME_HANDLERS:
-        while fn in bpy.app.handlers.frame_change_post:
-            bpy.app.handlers.frame_change_post.remove(fn)
+    for handlers, fn in HANDLERS:
+        while fn in handlers:
+            handlers.remove(fn)
     props.unregister_pointers()
     for cls in reversed(all_classes()):
         bpy.utils.unregister_class(cls)

@@ -39,6 +39,25 @@ def surface_node(material):
     return material.node_tree.nodes.get(GROUP_NODE) if material and material.node_tree else None
 
 
+PASS_PREFIX = "seawater_"
+
+
+def add_passes(material, view_layer):
+    """Write the light model's terms (F, D, G, specular, R, T) as AOV passes of ``view_layer``."""
+    nt = material.node_tree
+    group = surface_node(material)
+    for i, (name, kind) in enumerate(surface.PASSES):
+        aov_name = PASS_PREFIX + name
+        if aov_name not in view_layer.aovs:
+            aov = view_layer.aovs.add()
+            aov.name = aov_name
+            aov.type = "VALUE" if kind == "FLOAT" else "COLOR"
+        node = nt.nodes.new("ShaderNodeOutputAOV")
+        node.aov_name = aov_name
+        node.location = (700, -400 - 120 * i)
+        nt.links.new(group.outputs[name], node.inputs["Value" if kind == "FLOAT" else "Color"])
+
+
 def set_debug(material, channel=None):
     """Show one term of the light model (a key of node_groups.surface.DEBUG) or the shader."""
     nt = material.node_tree

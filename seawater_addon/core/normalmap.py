@@ -128,16 +128,20 @@ class TexGenSphereNormalMap:
         return tuple(c * 0.5 + 0.5 for c in self.tangent_normal(float(u), float(v)))
 
     def image(self, width, height=None):
-        """The whole texture, equal to get_color at every texel centre (float32, file order).
+        """The whole texture, equal to get_color at every texel centre (float32, file order)."""
+        height = width if height is None else height
+        check_image_size(width, height)
+        return self.rows(width, height, 0, height)
+
+    def rows(self, width, height, r0, r1):
+        """Rows r0..r1 (file order) of the texture: lets a UI generate it in bands.
 
         The closed form of tangent_normal separates: dphi depends on the column only, theta
         and theta_c on the row only, so each channel is an outer product of two vectors.
         """
-        height = width if height is None else height
-        check_image_size(width, height)
         n = self.resolution
         u = (np.arange(width) + 0.5) / width
-        v = (height - np.arange(height) - 0.5) / height
+        v = (height - np.arange(r0, r1) - 0.5) / height
         cu, cv = self._cell(u), self._cell(v)
         du2 = ((u - cu) * n) ** 2
         dv2 = ((v - cv) * n) ** 2
@@ -146,14 +150,15 @@ class TexGenSphereNormalMap:
         th, thc = np.pi * v, np.pi * cv
         st, ct, stc, ctc = (np.asarray(a, np.float32)[:, None] for a in
                             (np.sin(th), np.cos(th), np.sin(thc), np.cos(thc)))
-        out = np.empty((height, width, 3), np.float32)
+        out = np.empty((r1 - r0, width, 3), np.float32)
         np.multiply(stc, sd, out=out[..., 0])
         np.multiply(stc * ct, cd, out=out[..., 1])
         out[..., 1] -= ctc * st
         np.multiply(stc * st, cd, out=out[..., 2])
         out[..., 2] += ctc * ct
-        outside = (dv2[:, None] + du2[None, :]) > self.bump_radius**2
-        out[outside] = (0.0, 0.0, 1.0)
+        outside = (dv2[:, None].astype(np.float32) + du2[None, :].astype(np.float32)) > np.float32(self.bump_radius**2)
+        for c, flat in enumerate((0.0, 0.0, 1.0)):
+            np.copyto(out[..., c], np.float32(flat), where=outside)
         out *= 0.5
         out += 0.5
         return out

@@ -90,3 +90,27 @@ def test_normal_map_command_writes_and_never_overwrites(root, tmp_path):
     one_line_error(run(root, "normal-map", "--size", "64", "-o", target), "exists; pass overwrite")
     assert target.stat().st_mtime_ns == before
     assert run(root, "normal-map", "--size", "64", "-o", target, "--overwrite").returncode == 0
+
+
+def test_multilayer_exr_with_the_light_model_passes(root, tmp_path):
+    scene = tmp_path / "p.toml"
+    scene.write_text('[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "CYCLES"\nresolution = [32, 18]\n'
+                     'samples = 1\nformat = "EXR"\n')
+    r = run(root, "render", scene, "--out", tmp_path, "--passes")
+    assert r.returncode == 0, r.stdout + r.stderr
+    images.oiio()
+    import OpenImageIO as oiio
+
+    inp = oiio.ImageInput.open(str(tmp_path / "p_cycles_0001.exr"))
+    parts = {}  # Blender 5 writes one EXR part per pass
+    while True:
+        parts[inp.spec().getattribute("oiio:subimagename")] = inp.read_image("float")
+        if not inp.seek_subimage(inp.current_subimage() + 1, 0):
+            break
+    inp.close()
+    for p in ("F", "D", "G", "Specular", "R", "T"):
+        assert f"ViewLayer.seawater_{p}" in parts, (p, list(parts))
+    F = parts["ViewLayer.seawater_F"][..., 0]
+    sea = F > 0  # the lower half of the frame is sea
+    assert sea.mean() > 0.3 and np.all((F[sea] >= 0.0203) & (F[sea] <= 1.0))
+    one_line_error(run(root, "render", scene, "--out", tmp_path, "--passes", "--format", "png"), "--passes: needs EXR")

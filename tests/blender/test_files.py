@@ -24,7 +24,7 @@ frame_end = 12
 """
 
 
-def test_saved_blend_renders_identically_without_the_addon(root, tmp_path):
+def test_saved_blend_renders_identically_without_the_addon(root, tmp_path, reliability):
     scene = tmp_path / "saved.toml"
     scene.write_text(SCENE)
     blend = tmp_path / "saved.blend"
@@ -40,6 +40,7 @@ def test_saved_blend_renders_identically_without_the_addon(root, tmp_path):
     a, b = images.read_image(first), images.read_image(second)
     assert a.std() > 0.02
     assert np.array_equal(a, b)
+    reliability("files saved and re-rendered without the add-on (bit-identical Cycles)", 1)
 
 
 def test_save_blend_never_overwrites(root, tmp_path):
@@ -51,3 +52,38 @@ def test_save_blend_never_overwrites(root, tmp_path):
                         "--save-blend", str(blend)], cwd=root, capture_output=True, text=True, timeout=300)
     assert r.returncode == 2 and "--save-blend" in r.stderr and "exists" in r.stderr
     assert blend.read_bytes() == b"the artist's work"
+
+
+def test_a_file_from_an_older_version_is_migrated_on_load(root, tmp_path, reliability):
+    import json
+
+    from seawater_addon.nodes import node_groups
+
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    r = subprocess.run([sys.executable, str(root / "tests" / "blender" / "old_file_check.py"), str(tmp_path / "old.blend")],
+                       cwd=root, capture_output=True, text=True, timeout=300, env=env)
+    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
+    assert line, r.stdout[-2000:] + r.stderr[-2000:]
+    res = json.loads(line[7:])
+    assert res["versions"] == [node_groups.sea.VERSION, node_groups.surface.VERSION]
+    assert not any(name.endswith(".001") for name in res["groups"])
+    assert res["max_error"] < 1e-6
+    assert res["material_uses_group"] == node_groups.surface.NAME
+    reliability("files from an older version reopened and migrated", 1)
+
+
+def test_a_250_frame_render_keeps_memory_flat(root, tmp_path, reliability):
+    import json
+
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    r = subprocess.run([sys.executable, str(root / "tests" / "blender" / "memory_check.py"), str(tmp_path)],
+                       cwd=root, capture_output=True, text=True, timeout=600, env=env)
+    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
+    assert line, r.stdout[-2000:] + r.stderr[-2000:]
+    res = json.loads(line[7:])
+    assert res["written"] == 250 and res["failed"] == 0
+    grow = res["rss"]["250"] - res["rss"]["10"]
+    print(f"RSS at frame 10: {res['rss']['10']:.0f} MiB, at 250: {res['rss']['250']:.0f} MiB")
+    reliability("frames rendered in one process", 250)
+    reliability("resident memory growth from frame 10 to 250, MiB", round(grow, 1))
+    assert grow < 40.0, f"memory grew by {grow:.0f} MiB over 240 frames"

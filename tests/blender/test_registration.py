@@ -16,12 +16,12 @@ def our_handlers():
             if h.__module__.startswith("seawater_addon")]
 
 
-def test_register_unregister_cycles_leave_nothing_behind():
+def test_register_unregister_cycles_leave_nothing_behind(reliability):
     classes = registered_names()
     assert "SEAWATER_PT_main" in classes
     groups = len(bpy.data.node_groups)
     ours = our_handlers()
-    assert len(ours) == 2  # fast playback and floor caustics
+    assert len(ours) == 3  # fast playback, floor caustics, migration on load
     for _ in range(100):
         seawater_addon.unregister()
         try:
@@ -32,6 +32,7 @@ def test_register_unregister_cycles_leave_nothing_behind():
         finally:
             seawater_addon.register()
     assert our_handlers() == ours
+    reliability("unregister/register cycles without leaked classes, properties or handlers", 100)
     assert registered_names() == classes
     assert len(bpy.data.node_groups) == groups  # registering builds no data
 

@@ -33,7 +33,7 @@ def random_document(rng):
     return doc
 
 
-def test_random_documents_never_crash_the_loader():
+def test_random_documents_never_crash_the_loader(reliability):
     rng = np.random.default_rng(20261213)
     outcomes = {"ok": 0, "error": 0}
     t0 = time.perf_counter()
@@ -47,9 +47,11 @@ def test_random_documents_never_crash_the_loader():
             outcomes["error"] += 1
     assert time.perf_counter() - t0 < 30
     assert outcomes["ok"] > 50 and outcomes["error"] > 500
+    reliability("random scene documents (valid / rejected with a named key)", 3000)
+    reliability("of them rejected with a ParameterError", outcomes["error"])
 
 
-def test_random_bytes_never_crash_the_file_reader(tmp_path):
+def test_random_bytes_never_crash_the_file_reader(tmp_path, reliability):
     rng = np.random.default_rng(7)
     path = tmp_path / "g.toml"
     seeds = [b'[sea]\nsize = 3.0\n', b'name = "x"\n[render]\nresolution = [64, 36]\n', b'[camera]\nlens = 50\n']
@@ -63,3 +65,4 @@ def test_random_bytes_never_crash_the_file_reader(tmp_path):
             load_scene(path)
         except ParameterError:
             pass
+    reliability("scene files with random bytes inserted", 400)

@@ -107,3 +107,10 @@ def test_closed_form_equals_the_tangent_frame_projection():
     frames = gen.normals(u, v)
     closed = np.array([gen.tangent_normal(a, b) for a, b in zip(u, v)])
     assert np.allclose(frames, closed, atol=1e-12)
+
+
+def test_bands_of_rows_assemble_the_whole_image():
+    gen = NM.TexGenSphereNormalMap(6, 0.4)
+    whole = gen.image(40, 30)
+    bands = np.concatenate([gen.rows(40, 30, r, min(r + 7, 30)) for r in range(0, 30, 7)])
+    assert np.array_equal(bands, whole)

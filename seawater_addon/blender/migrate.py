@@ -1,0 +1,43 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Files saved by older versions: rebuild their node groups in place when they load.
+
+Every group carries its version (``seawater_version``); ``ensure()`` rebuilds an older one in
+place, so modifiers and materials that use it keep working and no ``.001`` copy appears.
+"""
+from __future__ import annotations
+
+import bpy
+from bpy.app.handlers import persistent
+
+from ..nodes import node_groups
+
+GROUPS = {
+    node_groups.sea.NAME: (node_groups.sea.VERSION, node_groups.sea.ensure),
+    node_groups.surface.NAME: (node_groups.surface.VERSION, node_groups.surface.ensure),
+}
+
+
+def outdated():
+    """Names of this add-on's node groups in the file that are older than this version."""
+    key = node_groups.groups.VERSION_KEY
+    return [name for name, (version, _) in GROUPS.items()
+            if name in bpy.data.node_groups and bpy.data.node_groups[name].get(key, 0) < version]
+
+
+def migrate():
+    """Rebuild outdated groups, then re-derive every sea (its inputs may have changed)."""
+    from . import sea_object
+
+    names = outdated()
+    for name in names:
+        GROUPS[name][1]()
+    if names:
+        for obj in bpy.data.objects:
+            if sea_object.is_sea(obj):
+                sea_object.update_sea(obj)
+    return names
+
+
+@persistent
+def on_load(_filepath=None):
+    migrate()
