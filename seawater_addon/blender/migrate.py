@@ -38,6 +38,26 @@ def migrate():
     return names
 
 
+def merge_duplicates():
+    """Fold "SeaWater Sea.001" & co. (appending a sea from another file brings its own copy)
+    into the current group when both have the same version; returns the names removed."""
+    key = node_groups.groups.VERSION_KEY
+    removed = []
+    formulas = [f for f in vars(node_groups.optics).values() if isinstance(f, node_groups.groups.Formula)]
+    versions = {**{name: v for name, (v, _) in GROUPS.items()}, **{f.name: f.version for f in formulas}}
+    for base, version in versions.items():
+        main = bpy.data.node_groups.get(base)
+        if main is None or main.get(key, 0) != version:
+            continue
+        for dup in [g for g in bpy.data.node_groups if g.name.startswith(base + ".") and g.name[len(base) + 1:].isdigit()]:
+            if dup.get(key, 0) == version and dup.library is None:
+                dup.user_remap(main)
+                removed.append(dup.name)
+                bpy.data.node_groups.remove(dup)
+    return removed
+
+
 @persistent
 def on_load(_filepath=None):
     migrate()
+    merge_duplicates()

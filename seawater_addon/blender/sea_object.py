@@ -112,6 +112,9 @@ def update_sea(obj):
 def create_sea(collection, params: SeaParams, name: str = "Sea", material=None):
     """A new sea object linked into ``collection``; nothing is created if params are bad."""
     check_grid_fits(params.resolution, params.resolution)
+    from . import migrate
+
+    migrate.merge_duplicates()  # seas appended from other files bring their own group copies
     tree = sea_group.ensure()
     mesh = bpy.data.meshes.new(name + " Waves")
     obj = bpy.data.objects.new(name, mesh)

@@ -204,7 +204,7 @@ SHADING = spec_table(SHADING_SPECS)
 
 def check_color(name, value, where=""):
     """Colours must be finite and non-negative (a negative colour renders NaN or black)."""
-    value = spec_table(SHADING_SPECS)[name].check(value, where)
+    value = SHADING[name].check(value, where)
     if any(c < 0 for c in value):
         raise ParameterError(f"{where}{name}: expected non-negative colour components, got {list(value)}")
     return value

@@ -180,3 +180,36 @@ def test_fast_playback_of_the_pure_height_field(scene):
     scene.frame_set(9)
     fast = sea_object.evaluated_positions(fast_playback.preview_of(obj))
     assert np.max(np.abs(fast - reference(sea_object.params_of(obj), 9)[0])) < 1e-4
+
+
+def test_a_duplicated_sea_edits_independently(scene):
+    obj = add(scene, waves=8, resolution=16, seed=3)
+    copy = obj.copy()
+    copy.data = obj.data.copy()  # Shift+D duplicates the mesh, i.e. the wave table
+    scene.collection.objects.link(copy)
+    z = sea_object.evaluated_positions(obj)[:, 2].copy()
+    copy.seawater.wind_speed = 18.0
+    assert obj.seawater.wind_speed == 8.0
+    assert np.array_equal(sea_object.evaluated_positions(obj)[:, 2], z)
+    assert np.max(np.abs(sea_object.evaluated_positions(copy)[:, 2])) > np.max(np.abs(z))
+
+
+def test_a_sea_appended_from_another_file_is_the_same_sea(scene, tmp_path):
+    obj = add(scene, waves=8, resolution=16, seed=6, choppiness=0.5)
+    want = sea_object.evaluated_positions(obj).copy()
+    path = tmp_path / "library.blend"
+    bpy.data.libraries.write(str(path), {obj}, fake_user=True)
+    name = obj.name
+    bpy.data.objects.remove(obj)
+    with bpy.data.libraries.load(str(path), link=False) as (src, dst):
+        dst.objects = [name]
+    appended = dst.objects[0]
+    scene.collection.objects.link(appended)
+    assert sea_object.is_sea(appended)
+    assert np.max(np.abs(sea_object.evaluated_positions(appended) - want)) < 1e-6
+    from seawater_addon.blender import migrate
+
+    migrate.merge_duplicates()  # also runs on file load and when a sea is added
+    assert not any(g.name.endswith(".001") for g in bpy.data.node_groups if g.name.startswith("SeaWater"))
+    assert appended.modifiers["SeaWater"].node_group.name == "SeaWater Sea"
+    assert np.max(np.abs(sea_object.evaluated_positions(appended) - want)) < 1e-6
