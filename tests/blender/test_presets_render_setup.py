@@ -41,3 +41,23 @@ def test_setup_render_touches_only_what_the_sea_needs(sea, scene):
     assert scene.eevee.use_raytracing
     assert (scene.render.resolution_x, scene.render.resolution_y) == (1234, 567)
     assert scene.render.image_settings.file_format == "JPEG"
+
+
+def test_generate_normal_map_operator_defaults_edges_and_files(scene, tmp_path):
+    s = scene.seawater
+    s.normal_map_size, s.normal_map_path = 64, ""
+    assert bpy.ops.seawater.generate_normal_map() == {"FINISHED"}
+    img = bpy.data.images["SeaWater Sphere Normal Map"]
+    assert tuple(img.size) == (64, 64) and img.colorspace_settings.name == "Non-Color"
+    s.normal_map_resolution, s.normal_map_bump_radius, s.normal_map_size = 1, 4.0, 1  # the edges
+    assert bpy.ops.seawater.generate_normal_map() == {"FINISHED"}
+    target = tmp_path / "map.exr"
+    s.normal_map_size, s.normal_map_path = 32, str(target)
+    assert bpy.ops.seawater.generate_normal_map() == {"FINISHED"} and target.is_file()
+    with pytest.raises(RuntimeError, match="file: .*map.exr exists"):
+        bpy.ops.seawater.generate_normal_map()
+    assert bpy.ops.seawater.generate_normal_map(overwrite=True) == {"FINISHED"}
+    s.normal_map_path = str(tmp_path / "missing" / "map.png")
+    with pytest.raises(RuntimeError, match="file: folder .* does not exist"):
+        bpy.ops.seawater.generate_normal_map()
+    s.normal_map_path = ""
