@@ -26,13 +26,10 @@ class BatchResult:
 def render_still(scene, path: Path):
     """Render the scene's current frame and write it to ``path`` atomically."""
     tmp = partial_path(path)
-    # Blender writes the file itself (write_still), so multilayer EXRs carry every pass.
-    old = scene.render.filepath, scene.render.use_file_extension
-    scene.render.filepath, scene.render.use_file_extension = str(tmp), False
-    try:
-        bpy.ops.render.render(scene=scene.name, write_still=True)
-    finally:
-        scene.render.filepath, scene.render.use_file_extension = old
+    bpy.ops.render.render(scene=scene.name)
+    # save_render writes every pass into a multilayer EXR (one part per pass) and, unlike
+    # write_still, prints nothing, so the batch's own line per frame stays the only one.
+    bpy.data.images["Render Result"].save_render(str(tmp), scene=scene)
     if not tmp.is_file():
         raise RuntimeError(f"Blender wrote no image to {tmp}")
     os.replace(tmp, path)
