@@ -8,10 +8,8 @@ from __future__ import annotations
 import argparse
 
 import bpy
-import numpy as np
 
 from seawater_addon.blender import fast_playback, sea_object, session
-from seawater_addon.core import waves as W
 from seawater_addon.core.params import SeaParams
 
 from .common import machine, median_ms, write_json

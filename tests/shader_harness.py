@@ -1,7 +1,6 @@
 """Render the sea shader's debug channels in Cycles and decode them (used by the tests)."""
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import bpy

@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The normal-map generator as an operator (panel button)."""
-from __future__ import annotations
 
 import bpy
 import numpy as np

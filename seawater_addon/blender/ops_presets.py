@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Sea presets through Blender's preset system: built-ins plus the artist's own."""
-from __future__ import annotations
 
 import bpy
 from bl_operators.presets import AddPresetBase

@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Render setup for the sea: EEVEE as the real-time preview, Cycles as the check."""
-from __future__ import annotations
 
 import bpy
 

@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Operators that create and edit seas."""
-from __future__ import annotations
 
 import bpy
 

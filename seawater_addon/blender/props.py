@@ -3,7 +3,6 @@
 
 ``Object.seawater`` holds one sea's settings; ``Scene.seawater`` the scene-wide ones.
 """
-from __future__ import annotations
 
 import bpy
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from .normalmap import NORMAL_MAP_SPECS
 from .presets import preset
-from .params import SEA_SPECS, ParameterError, SeaParams, Spec, check_shading, defaults, spec_table
+from .params import ParameterError, SeaParams, Spec, check_shading, defaults, spec_table
 
 ENGINES = ("EEVEE", "CYCLES")
 FORMATS = ("PNG", "EXR")

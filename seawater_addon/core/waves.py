@@ -318,11 +318,6 @@ def grid_coordinates(size, resolution):
     return np.linspace(-size / 2.0, size / 2.0, resolution)
 
 
-def surface_positions(fields_):
-    """Displaced positions from the fields at rest points: (x + Dx, y + Dy, H)."""
-    return fields_["dx"], fields_["dy"], fields_["height"]
-
-
 def area_vectors(f):
     """cross(dP/dx0, dP/dy0) of the displaced surface P = (x0 + Dx, y0 + Dy, H): the normal
     scaled by the surface area per unit rest area."""

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from seawater_addon.blender import batch, images, render_setup, scene_build, session
+from seawater_addon.blender import batch, images, render_setup, scene_build
 from seawater_addon.core.scene_file import load_scene
 
 pytestmark = pytest.mark.render
