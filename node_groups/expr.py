@@ -50,18 +50,21 @@ class Builder:
         return d + 1
 
 
-def _input(node, identifier):
+def input_socket(node, identifier):
+    """A node's input by identifier: Math, Mix and Mix Shader repeat socket names."""
     for s in node.inputs:
         if s.identifier == identifier:
             return s
     raise KeyError(f"{node.bl_idname} has no input {identifier!r}")
 
 
-def _output(node, identifier):
+def output_socket(node, identifier):
     for s in node.outputs:
         if s.identifier == identifier:
             return s
     raise KeyError(f"{node.bl_idname} has no output {identifier!r}")
+
+
 
 
 class Sock:
@@ -117,27 +120,26 @@ def _set_vector(socket, value):
 def _math(b: Builder, op, *args):
     n = b.node("ShaderNodeMath", depth=b.depth(*args), operation=op)
     for ident, a in zip(("Value", "Value_001", "Value_002"), args):
-        s = _input(n, ident)
+        s = input_socket(n, ident)
         if isinstance(a, Sock):
             if a.vector:
                 raise TypeError(f"math {op} needs floats, got a vector")
             b.link(a.socket, s)
         else:
             _set_float(s, a)
-    return Sock(b, _output(n, "Value"))
+    return Sock(b, output_socket(n, "Value"))
 
 
 def _vmath(b: Builder, op, *args, out="Vector"):
     n = b.node("ShaderNodeVectorMath", depth=b.depth(*args), operation=op)
-    idents = ("Scale",) if op == "SCALE" else ()
     slots = ("Vector", "Vector_001", "Vector_002")
     vi = 0
     for a in args:
         is_vec = (isinstance(a, Sock) and a.vector) or (not isinstance(a, Sock) and np.ndim(a) == 1)
-        if op == "SCALE" and not is_vec:
-            s = _input(n, idents[0])
+        if op == "SCALE" and not is_vec:  # the float of a SCALE goes to its own socket
+            s = input_socket(n, "Scale")
         else:
-            s = _input(n, slots[vi])
+            s = input_socket(n, slots[vi])
             vi += 1
         if isinstance(a, Sock):
             b.link(a.socket, s)
@@ -145,7 +147,7 @@ def _vmath(b: Builder, op, *args, out="Vector"):
             _set_vector(s, a)
         else:
             _set_float(s, a)
-    return Sock(b, _output(n, out), vector=(out == "Vector"))
+    return Sock(b, output_socket(n, out), vector=(out == "Vector"))
 
 
 def _binary(op, a, c):
@@ -256,12 +258,12 @@ def vexp(v):
         return np.exp(np.asarray(v, np.float64))
     b = v.b
     sep = b.node("ShaderNodeSeparateXYZ", depth=b.depth(v))
-    b.link(v.socket, _input(sep, "Vector"))
+    b.link(v.socket, input_socket(sep, "Vector"))
     comb = b.node("ShaderNodeCombineXYZ", depth=b.depth(v) + 2)
     for axis in "XYZ":
-        e = exp(Sock(b, _output(sep, axis)))
-        b.link(e.socket, _input(comb, axis))
-    return Sock(b, _output(comb, "Vector"), vector=True)
+        e = exp(Sock(b, output_socket(sep, axis)))
+        b.link(e.socket, input_socket(comb, axis))
+    return Sock(b, output_socket(comb, "Vector"), vector=True)
 
 
 def splat(x):
@@ -272,8 +274,8 @@ def splat(x):
     b = x.b
     comb = b.node("ShaderNodeCombineXYZ", depth=b.depth(x))
     for axis in "XYZ":
-        b.link(x.socket, _input(comb, axis))
-    return Sock(b, _output(comb, "Vector"), vector=True)
+        b.link(x.socket, input_socket(comb, axis))
+    return Sock(b, output_socket(comb, "Vector"), vector=True)
 
 
 def mix(a, c, t):

@@ -62,8 +62,8 @@ def ensure():
 
 def _pair(b, node, first, second):
     """Link two shaders into a Mix/Add Shader's two shader inputs (same name, two ids)."""
-    b.link(first, expr._input(node, "Shader"))
-    b.link(second, expr._input(node, "Shader_001"))
+    b.link(first, expr.input_socket(node, "Shader"))
+    b.link(second, expr.input_socket(node, "Shader_001"))
 
 
 def _shader(b, idname, depth, **inputs):

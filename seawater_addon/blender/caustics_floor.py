@@ -18,6 +18,7 @@ from bpy.app.handlers import persistent
 from ..core import waves as W
 from ..core.caustics import caustics
 from ..core.params import SeaParams
+from .shading import input_socket, output_socket
 
 KEY = "seawater_caustics"
 
@@ -52,12 +53,12 @@ def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333):
     mix = nt.nodes.new("ShaderNodeMix")
     mix.data_type = "RGBA"
     mix.blend_type = "MULTIPLY"
-    next(s for s in mix.inputs if s.identifier == "Factor_Float").default_value = 1.0
-    next(s for s in mix.inputs if s.identifier == "A_Color").default_value = albedo
+    input_socket(mix, "Factor_Float").default_value = 1.0
+    input_socket(mix, "A_Color").default_value = albedo
     nt.links.new(coords.outputs["Object"], mapping.inputs["Vector"])
     nt.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
-    nt.links.new(tex.outputs["Color"], next(s for s in mix.inputs if s.identifier == "B_Color"))
-    nt.links.new(next(s for s in mix.outputs if s.identifier == "Result_Color"), bsdf.inputs["Base Color"])
+    nt.links.new(tex.outputs["Color"], input_socket(mix, "B_Color"))
+    nt.links.new(output_socket(mix, "Result_Color"), bsdf.inputs["Base Color"])
     floor[KEY] = json.dumps({"sea": asdict(sea), "sun": sun.name, "tile": tile, "size": size, "ior": ior,
                              "image": img.name})
     update(floor, scene)

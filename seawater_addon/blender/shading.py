@@ -14,6 +14,7 @@ from ..nodes import node_groups
 from . import images
 
 surface = node_groups.surface
+input_socket, output_socket = node_groups.expr.input_socket, node_groups.expr.output_socket
 MATERIAL = "SeaWater"
 GROUP_NODE = "SeaWater Surface"
 DETAIL_IMAGE = "SeaWater Detail Normals"
@@ -83,19 +84,13 @@ def apply_shading(material, shading: dict, only=None):
 
 
 def detail_image(sea: SeaParams, shading: dict):
-    """The sea-detail normal map: the spectrum's waves shorter than the grid can show."""
-    spacing = sea.size / (sea.resolution - 1)
-    k_min = 2.0 * np.pi / max(2.0 * spacing, 1e-6)  # below the grid's Nyquist wavelength
+    """The sea-detail normal map: the spectrum's waves shorter than the geometry's."""
+    k_min = 2.0 * np.pi / sea.shortest_geometry_wavelength  # the map starts where the grid stops
     pixels = normalmap.detail_normal_map(
         shading["detail_size"], shading["detail_tile"], lambda w: W.spectrum(sea, w),
         k_min, math.radians(sea.wind_direction), sea.spreading, sea.seed, sea.depth,
     )
     return images.data_image_from_pixels(DETAIL_IMAGE, pixels)
-
-
-def _socket(sockets, identifier):
-    """Mix nodes repeat socket names per data type; identifiers are unique."""
-    return next(s for s in sockets if s.identifier == identifier)
 
 
 def _link(nt, a, b):
@@ -134,12 +129,11 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     uv.location = (-900, 200)
     img = detail_image(sea, shading)
     tiles = sea.size / shading["detail_tile"]
-    spacing = sea.size / (sea.resolution - 1)
-    speed = float(W.phase_speed(2.0 * np.pi / max(2.0 * spacing, 1e-6), sea.depth))
+    speed = float(W.phase_speed(2.0 * np.pi / sea.shortest_geometry_wavelength, sea.depth))
     wind = math.radians(sea.wind_direction)
     mix = nt.nodes.new("ShaderNodeMix")
     mix.data_type = "RGBA"
-    _socket(mix.inputs, "Factor_Float").default_value = 0.5
+    input_socket(mix, "Factor_Float").default_value = 0.5
     mix.location = (-200, 200)
     for i, (scale, rate) in enumerate(((1.0, 1.0), (1.618, 0.786))):
         mapping = nt.nodes.new("ShaderNodeMapping")
@@ -157,13 +151,13 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
         tex.extension = "REPEAT"
         tex.location = (-450, 300 - 300 * i)
         _link(nt, mapping.outputs["Vector"], tex.inputs["Vector"])
-        _link(nt, tex.outputs["Color"], _socket(mix.inputs, "A_Color" if i == 0 else "B_Color"))
+        _link(nt, tex.outputs["Color"], input_socket(mix, "A_Color" if i == 0 else "B_Color"))
     nmap = nt.nodes.new("ShaderNodeNormalMap")
     nmap.name = "Detail Normal Map"
     nmap.space = "TANGENT"
     nmap.uv_map = node_groups.sea.UV_MAP
     nmap.location = (50, 200)
-    _link(nt, _socket(mix.outputs, "Result_Color"), nmap.inputs["Color"])
+    _link(nt, output_socket(mix, "Result_Color"), nmap.inputs["Color"])
     _link(nt, nmap.outputs["Normal"], group.inputs["Normal"])
 
     apply_shading(mat, shading)

@@ -109,6 +109,16 @@ SEA = spec_table(SEA_SPECS)
 class _SeaChecks:
     """Cross-field checks and loading shared by the generated SeaParams dataclass."""
 
+    @property
+    def nyquist_wavelength(self):
+        """The shortest wave the grid can hold: two grid spacings."""
+        return 2.0 * self.size / (self.resolution - 1)
+
+    @property
+    def shortest_geometry_wavelength(self):
+        """Where the geometry's waves stop and the detail normal map takes over."""
+        return max(self.min_wavelength, self.nyquist_wavelength)
+
     def __post_init__(self):
         for f in fields(self):
             SEA[f.name].check(getattr(self, f.name))
@@ -117,7 +127,7 @@ class _SeaChecks:
                 f"min_wavelength: expected a number below max_wavelength ({self.max_wavelength:g}), "
                 f"got {self.min_wavelength:g}"
             )
-        nyquist = 2.0 * self.size / (self.resolution - 1)
+        nyquist = self.nyquist_wavelength
         if nyquist >= self.max_wavelength:
             raise ParameterError(
                 f"resolution: {self.resolution} vertices over {self.size:g} m hold no wave shorter than "

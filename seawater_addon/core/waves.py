@@ -122,17 +122,12 @@ def spectral_hs(params: SeaParams, w_lo=None, w_hi=None, n=4096):
     return 4.0 * np.sqrt(m0)
 
 
-def nyquist_wavelength(params: SeaParams):
-    """The shortest wave the grid can hold: two grid spacings."""
-    return 2.0 * params.size / (params.resolution - 1)
-
-
 def band(params: SeaParams):
     """Angular-frequency band of the geometry: from the longest wavelength down to the
     shortest one the grid can hold (shorter waves would alias; the detail normal map
     carries them instead, as the paper argues)."""
     k_lo = 2.0 * np.pi / params.max_wavelength
-    k_hi = 2.0 * np.pi / max(params.min_wavelength, nyquist_wavelength(params))
+    k_hi = 2.0 * np.pi / params.shortest_geometry_wavelength
     return float(omega_of_k(k_lo, params.depth)), float(omega_of_k(k_hi, params.depth))
 
 

@@ -67,7 +67,7 @@ def test_wave_set_carries_the_spectrum_energy(spectrum):
 
 def test_waves_shorter_than_the_grid_can_hold_are_left_out():
     coarse = SeaParams(size=1000.0, resolution=101, min_wavelength=1.0, max_wavelength=200.0, waves=32)
-    assert W.nyquist_wavelength(coarse) == pytest.approx(20.0)
+    assert coarse.nyquist_wavelength == pytest.approx(20.0)
     ws = W.make_waves(coarse)
     assert np.min(2 * np.pi / ws.k) >= 20.0 * 0.999  # no aliasing wave in the geometry
     with pytest.raises(ParameterError, match="resolution: 11 vertices over 1000 m hold no wave shorter than 200 m"):
@@ -192,3 +192,14 @@ def test_a_grid_that_does_not_fit_is_refused_before_allocation():
     with pytest.raises(ParameterError, match="resolution: a 2048x2048 grid needs"):
         check_grid_fits(2048, 2048, available_bytes=100 * 2**20)
     assert check_grid_fits(256, 256, available_bytes=2**40) > 0
+
+
+def test_geometry_and_detail_map_meet_without_a_gap():
+    # The detail normal map starts at the geometry's shortest wave, whichever limit sets it.
+    fine = SeaParams(size=100.0, resolution=1001, min_wavelength=3.0, max_wavelength=80.0, waves=32)
+    assert fine.nyquist_wavelength == pytest.approx(0.2)
+    assert fine.shortest_geometry_wavelength == 3.0
+    ws = W.make_waves(fine)
+    assert np.min(2 * np.pi / ws.k) >= 3.0 * 0.999
+    coarse = SeaParams(size=1000.0, resolution=101, min_wavelength=1.0, max_wavelength=200.0)
+    assert coarse.shortest_geometry_wavelength == pytest.approx(20.0)
