@@ -7,7 +7,10 @@ whose frames did not all get written exits 1; success exits 0.
 from __future__ import annotations
 
 import argparse
+import os
+import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -114,12 +117,16 @@ def cmd_render(args):
         spec = replace(spec, render=render)
         out = Path(args.out)
         _check_out_dir(out)
+        frames = F.chunk_frames(first, last, chunk)
+        todo = [f for f in frames
+                if args.overwrite or not F.frame_path(out, spec.name, render["engine"], f, render["format"]).exists()]
+        need = F.frames_bytes(*render["resolution"], render["format"], len(todo), args.passes)
+        F.check_free_space(shutil.disk_usage(out).free, need, out)
         if args.save_blend:
             _check_new_file(Path(args.save_blend), args.overwrite, "--save-blend")
     except ParameterError as e:
         return _fail(str(e))
 
-    frames = F.chunk_frames(first, last, chunk)
     from .blender import batch, scene_build, session
 
     session.start()
@@ -148,16 +155,17 @@ def cmd_render(args):
 
 
 def _check_out_dir(out: Path):
-    import os
-
     if out.exists() and not out.is_dir():
         raise ParameterError(f"--out: {out} exists and is not a folder")
     try:
         out.mkdir(parents=True, exist_ok=True)
+        # A real write, not os.access: root passes access checks on read-only mounts and full disks.
+        with tempfile.NamedTemporaryFile(dir=out, prefix=".seawater-probe-") as probe:
+            probe.write(b"\0" * 4096)
+            probe.flush()
+            os.fsync(probe.fileno())
     except OSError as e:
-        raise ParameterError(f"--out: cannot create {out} ({e.strerror})") from None
-    if not os.access(out, os.W_OK):
-        raise ParameterError(f"--out: folder {out} is not writable")
+        raise ParameterError(f"--out: cannot write to {out} ({e.strerror or e})") from None
 
 
 def _check_new_file(path: Path, overwrite, label):

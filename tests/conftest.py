@@ -1,5 +1,6 @@
 """Shared fixtures. bpy is imported only by tests that need it (tests/blender)."""
 import os
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -8,6 +9,10 @@ pytest_plugins = ["reliability_report"]
 
 ROOT = Path(__file__).resolve().parents[1]
 os.environ.setdefault("MESA_SHADER_CACHE_DIR", str(Path.home() / ".cache" / "seawater" / "mesa"))
+# Blender reads this when bpy is imported: saved presets and preferences go to a throw-away
+# folder, never into the developer's own Blender configuration.
+_USER = tempfile.TemporaryDirectory(prefix="seawater-user-")
+os.environ["BLENDER_USER_RESOURCES"] = _USER.name
 
 
 @pytest.fixture(scope="session")

@@ -53,3 +53,19 @@ def frame_path(out_dir, name, engine, frame, fmt="PNG"):
 def partial_path(path: Path) -> Path:
     """Where a frame is written before it is renamed into place."""
     return path.with_name(f".{path.stem}.partial{path.suffix}")
+
+
+PASSES_MAX = 16  # combined + the light model's terms + Blender's own passes, generously
+
+
+def frames_bytes(width: int, height: int, fmt: str, n_frames: int, passes: bool = False) -> int:
+    """An upper bound on the bytes ``n_frames`` uncompressed frames take (PNG RGBA 8-bit, EXR RGBA float)."""
+    per_pixel = 4 if fmt == "PNG" else 16 * (PASSES_MAX if passes else 1)
+    return n_frames * (width * height * per_pixel + 64 * 1024)  # + headers and metadata
+
+
+def check_free_space(free: int, need: int, where: str) -> None:
+    if free < need:
+        raise ParameterError(
+            f"--out: {where} has {free / 2**20:.1f} MiB free; the frames to render need up to {need / 2**20:.1f} MiB"
+        )

@@ -101,7 +101,11 @@ def test_multilayer_exr_with_the_light_model_passes(root, tmp_path):
     images.oiio()
     import OpenImageIO as oiio
 
-    inp = oiio.ImageInput.open(str(tmp_path / "p_cycles_0001.exr"))
+    from seawater_addon.core.frames import frames_bytes
+
+    exr = tmp_path / "p_cycles_0001.exr"
+    assert exr.stat().st_size <= frames_bytes(32, 18, "EXR", 1, passes=True)  # the free-space check's bound holds
+    inp = oiio.ImageInput.open(str(exr))
     parts = {}  # Blender 5 writes one EXR part per pass
     while True:
         parts[inp.spec().getattribute("oiio:subimagename")] = inp.read_image("float")

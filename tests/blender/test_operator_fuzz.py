@@ -1,0 +1,141 @@
+"""Every operator property and sea setting at invalid values: a named error or a clamped value, never
+a crash, a traceback from our code, or a half-built scene."""
+import math
+import os
+
+import bpy
+import numpy as np
+import pytest
+
+from seawater_addon.blender import sea_object
+from seawater_addon.core.params import SEA
+
+pytestmark = pytest.mark.slow
+
+WEIRD = {
+    "FLOAT": [math.nan, math.inf, -math.inf, 1e308, -1e308, 0.0, -1.0, 1e-320, "x", None, [1.0], True],
+    "INT": [0, -1, 2**31 - 1, -(2**31), 2**40, 1.5, math.nan, "3", None, True],
+    "ENUM": ["", "NOT_AN_ITEM", "jonswap", 3, None],
+    "STRING": ["", "x" * 5000, "../../../etc/passwd", "\u00e9\u00e8", 5, None],
+    "BOOLEAN": [2, -1, "yes", None, 0.5],
+}
+SKIP = {"rna_type"}
+
+
+def _names_it(err, prop):
+    """bpy's own refusals name the property, or for an enum list the allowed items (a non-string
+    enum value gets bpy's bare "expected a string enum", which we cannot change)."""
+    msg = str(err)
+    if prop.type == "ENUM":
+        return (prop.identifier in msg or all(i.identifier in msg for i in prop.enum_items)
+                or "expected a string enum" in msg)
+    return prop.identifier in msg
+
+
+def _counts():
+    return {k: len(getattr(bpy.data, k)) for k in ("objects", "meshes", "node_groups", "materials", "images")}
+
+
+def _props(rna):
+    return [p for p in rna.properties if p.identifier not in SKIP and not p.is_readonly]
+
+
+def _sea_ops():
+    return [getattr(bpy.ops.seawater, n) for n in dir(bpy.ops.seawater)]
+
+
+@pytest.fixture
+def sea(scene):
+    bpy.ops.seawater.add_sea(resolution=8, waves=2)
+    return bpy.context.active_object
+
+
+def test_every_operator_property_at_invalid_values(sea, reliability):
+    tried = errors = 0
+    for op in _sea_ops():
+        rna = op.get_rna_type()
+        if op.idname() == "SEAWATER_OT_add_sea_preset":
+            continue  # writes files: see test_saved_presets_round_trip
+        for prop in _props(rna):
+            for value in WEIRD[prop.type]:
+                bpy.context.view_layer.objects.active = sea
+                sea.select_set(True)
+                before, names = _counts(), set(bpy.data.objects)
+                tried += 1
+                try:
+                    result = op(**{prop.identifier: value})
+                except (TypeError, ValueError, OverflowError) as e:  # bpy refused the value itself
+                    assert _names_it(e, prop), str(e)
+                    errors += 1
+                    assert _counts() == before
+                    continue
+                except RuntimeError as e:  # our self.report: the message names a parameter
+                    msg = str(e)
+                    assert msg.startswith("Error: ") and ": expected" in msg or "raise" in msg, msg
+                    assert "Traceback" not in msg, msg
+                    errors += 1
+                    assert _counts() == before, (op.idname(), prop.identifier, value)
+                    continue
+                assert result in ({"FINISHED"}, {"CANCELLED"}), result
+                # accepted: Blender clamped the value into the property's range; what was built is valid
+                for obj in set(bpy.data.objects) - names:
+                    assert obj.seawater.is_sea and obj.seawater.error == ""
+                    assert np.isfinite(sea_object.evaluated_positions(obj)).all()
+                    bpy.data.objects.remove(obj)
+    reliability("operator property values tried (NaN, inf, huge, wrong type, empty, unknown enum)", tried)
+    reliability("of them refused with a named error", errors)
+
+
+def test_every_sea_setting_at_invalid_values_keeps_the_last_good_sea(sea, reliability):
+    good = sea_object.evaluated_positions(sea).copy()
+    tried = 0
+    for prop in _props(sea.seawater.bl_rna):
+        if prop.identifier not in SEA:  # bookkeeping (name, is_sea, error) and the playback switch
+            continue
+        spec = SEA[prop.identifier]
+        for value in WEIRD[prop.type]:
+            tried += 1
+            old = getattr(sea.seawater, prop.identifier)
+            try:
+                setattr(sea.seawater, prop.identifier, value)
+            except (TypeError, ValueError, OverflowError) as e:
+                assert _names_it(e, prop), str(e)
+                assert getattr(sea.seawater, prop.identifier) == old
+                continue
+            now = getattr(sea.seawater, prop.identifier)
+            pos = sea_object.evaluated_positions(sea)
+            assert np.isfinite(pos).all(), (prop.identifier, value)
+            if sea.seawater.error:  # refused: the message names a parameter and its range
+                assert ": " in sea.seawater.error and ("expected" in sea.seawater.error or "raise" in sea.seawater.error)
+                assert pos.shape == good.shape
+            else:
+                spec.check(now)  # accepted values are clamped into the documented range
+            setattr(sea.seawater, prop.identifier, old)
+            assert sea.seawater.error == "", (prop.identifier, value, sea.seawater.error)
+    assert np.allclose(sea_object.evaluated_positions(sea), good)
+    reliability("sea settings set to invalid values in the panel's properties", tried)
+
+
+def test_saved_presets_round_trip(sea, reliability):
+    """An artist saves a preset, changes the sea, picks the preset again; odd names are refused or sanitised."""
+    from seawater_addon.blender import ops_presets
+
+    sea.seawater.wind_speed, sea.seawater.seed = 13.5, 77
+    assert bpy.ops.seawater.add_sea_preset(name="My Windy Sea") == {"FINISHED"}
+    # tests/conftest.py points BLENDER_USER_RESOURCES at a temporary folder
+    folder = bpy.utils.user_resource("SCRIPTS", path="presets/" + ops_presets.SUBDIR)
+    files = [f for f in os.listdir(folder) if f.endswith(".py")]
+    assert files == ["My_Windy_Sea.py"]
+    sea.seawater.wind_speed, sea.seawater.seed = 4.0, 1
+    bpy.ops.script.execute_preset(filepath=f"{folder}/{files[0]}", menu_idname="SEAWATER_MT_sea_presets")
+    assert sea.seawater.wind_speed == pytest.approx(13.5) and sea.seawater.seed == 77
+    tried = 0
+    for name in WEIRD["STRING"]:
+        tried += 1
+        try:
+            bpy.ops.seawater.add_sea_preset(name=name)
+        except (TypeError, RuntimeError) as e:
+            assert "name" in str(e) or "Error" in str(e), str(e)
+    for f in os.listdir(folder):
+        assert f.endswith(".py") and "/" not in f and ".." not in f
+    reliability("preset names tried when saving presets", tried)
