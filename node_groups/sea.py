@@ -13,9 +13,10 @@ from . import expr, waves
 from .groups import add_interface, get_or_create_tree
 
 NAME = "SeaWater Sea"
-VERSION = 1
+VERSION = 2  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Jxx", "Jyy", "Jxy")
+TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_terms
 
 # Attributes the shader reads.
 ATTR_HEIGHT = "seawater_height"
@@ -33,6 +34,8 @@ INPUTS = (
     ("Loop Period", "FLOAT", 0.0),
     ("Foam Threshold", "FLOAT", 0.6),
     ("Foam Softness", "FLOAT", 0.3),
+    ("Foam Fade", "FLOAT", 0.0),
+    ("Foam History", "INT", 6),
     ("Material", "MATERIAL", None),
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
@@ -75,51 +78,30 @@ def _build(tree):
 
     count = b.node("GeometryNodeAttributeDomainSize", depth=1, component="MESH")
     b.link(gin.outputs["Wave Table"], count.inputs["Geometry"])
-
-    zin = b.node("GeometryNodeRepeatInput", depth=4)
-    zout = b.node("GeometryNodeRepeatOutput", depth=12)
-    zin.pair_with_output(zout)
-    for name in ACCUMULATED:
-        zout.repeat_items.new("FLOAT", name)
-    b.link(count.outputs["Point Count"], zin.inputs["Iterations"])
-    for name in ACCUMULATED:
-        zin.inputs[name].default_value = 0.0
-
-    column = {}
-    for name in WAVE_COLUMNS:
-        attr = b.node("GeometryNodeInputNamedAttribute", depth=5, data_type="FLOAT")
-        attr.inputs["Name"].default_value = name
-        sample = b.node("GeometryNodeSampleIndex", depth=6, data_type="FLOAT", domain="POINT")
-        b.link(gin.outputs["Wave Table"], sample.inputs["Geometry"])
-        b.link(attr.outputs["Attribute"], sample.inputs["Value"])
-        b.link(zin.outputs["Iteration"], sample.inputs["Index"])
-        column[name] = S(b, sample.outputs["Value"])
-
-    terms = waves.wave_terms(x, y, t, *(column[c] for c in WAVE_COLUMNS), inp("Choppiness"))
-    h, dx, dy, _gx, _gy, jxx, jyy, jxy = terms
-    for name, term in zip(ACCUMULATED, (h, dx, dy, jxx, jyy, jxy)):
-        total = term + S(b, zin.outputs[name])
-        b.link(total.socket, zout.inputs[name])
-    acc = {name: S(b, zout.outputs[name]) for name in ACCUMULATED}
-
+    waves_count = count.outputs["Point Count"]
+    chop = inp("Choppiness")
+    acc = _wave_sum(b, gin, waves_count, x, y, t, chop, ACCUMULATED, depth=4)
     offset = b.node("ShaderNodeCombineXYZ", depth=13)
     for axis, name in (("X", "Dx"), ("Y", "Dy"), ("Z", "H")):
         b.link(acc[name].socket, offset.inputs[axis])
     J = waves.jacobian(acc["Jxx"], acc["Jyy"], acc["Jxy"])
+    foam = _remembered_foam(b, gin, inp, waves_count, x, y, t, chop, J)
 
     # One capture evaluates the whole wave sum once (shared cos/sin terms) at the rest
     # positions; everything downstream reads the captured values.
     cap = b.node("GeometryNodeCaptureAttribute", depth=14, domain="POINT")
     cap.capture_items.new("VECTOR", "Offset")
     cap.capture_items.new("FLOAT", "Jacobian")
+    cap.capture_items.new("FLOAT", "Foam")
     b.link(uv.outputs["Geometry"], cap.inputs["Geometry"])
     b.link(offset.outputs["Vector"], cap.inputs["Offset"])
     b.link(J.socket, cap.inputs["Jacobian"])
+    b.link(foam.socket, cap.inputs["Foam"])
     off = S(b, cap.outputs["Offset"], vector=True)
     jac = S(b, cap.outputs["Jacobian"])
+    foam = S(b, cap.outputs["Foam"])
     height = S(b, b.node("ShaderNodeSeparateXYZ", depth=15).outputs["Z"])
     b.link(off.socket, height.socket.node.inputs["Vector"])
-    foam = waves.foam_amount(jac, inp("Foam Threshold"), inp("Foam Softness"))
 
     geo = cap.outputs["Geometry"]
     for depth, (name, value) in enumerate(((ATTR_HEIGHT, height), (ATTR_JACOBIAN, jac), (ATTR_FOAM, foam))):
@@ -140,3 +122,49 @@ def _build(tree):
     gout = b.node("NodeGroupOutput", depth=22)
     b.link(smooth.outputs["Geometry"], gout.inputs["Geometry"])
     return tree
+
+
+def _wave_sum(b, gin, count, x, y, t, chop, names, depth):
+    """Sums of the named wave terms (of waves.wave_terms) over the wave table: a repeat zone."""
+    S = expr.Sock
+    zin = b.node("GeometryNodeRepeatInput", depth=depth)
+    zout = b.node("GeometryNodeRepeatOutput", depth=depth + 8)
+    zin.pair_with_output(zout)
+    for name in names:
+        zout.repeat_items.new("FLOAT", name)
+    b.link(count, zin.inputs["Iterations"])
+    for name in names:
+        zin.inputs[name].default_value = 0.0
+    column = {}
+    for name in WAVE_COLUMNS:
+        attr = b.node("GeometryNodeInputNamedAttribute", depth=depth + 1, data_type="FLOAT")
+        attr.inputs["Name"].default_value = name
+        sample = b.node("GeometryNodeSampleIndex", depth=depth + 2, data_type="FLOAT", domain="POINT")
+        b.link(gin.outputs["Wave Table"], sample.inputs["Geometry"])
+        b.link(attr.outputs["Attribute"], sample.inputs["Value"])
+        b.link(zin.outputs["Iteration"], sample.inputs["Index"])
+        column[name] = S(b, sample.outputs["Value"])
+    terms = dict(zip(TERMS, waves.wave_terms(x, y, t, *(column[c] for c in WAVE_COLUMNS), chop)))
+    for name in names:
+        b.link((terms[name] + S(b, zin.outputs[name])).socket, zout.inputs[name])
+    return {name: S(b, zout.outputs[name]) for name in names}
+
+
+def _remembered_foam(b, gin, inp, count, x, y, t, chop, J):
+    """Foam now, or the most a past instant left, faded (waves.foam_remembered): an outer repeat
+    zone over the history instants around an inner one over the waves."""
+    S = expr.Sock
+    threshold, softness = inp("Foam Threshold"), inp("Foam Softness")
+    history, fade = inp("Foam History"), inp("Foam Fade")
+    zin = b.node("GeometryNodeRepeatInput", depth=14)
+    zout = b.node("GeometryNodeRepeatOutput", depth=26)
+    zin.pair_with_output(zout)
+    zout.repeat_items.new("FLOAT", "Foam")
+    b.link(waves.foam_history_samples(history, fade).socket, zin.inputs["Iterations"])
+    b.link(waves.foam_amount(J, threshold, softness).socket, zin.inputs["Foam"])
+    k = S(b, zin.outputs["Iteration"]) + 1.0
+    tk = waves.foam_history_time(t, k, history, fade)
+    past = _wave_sum(b, gin, count, x, y, tk, chop, ("Jxx", "Jyy", "Jxy"), depth=16)
+    amount_k = waves.foam_amount(waves.jacobian(past["Jxx"], past["Jyy"], past["Jxy"]), threshold, softness)
+    b.link(waves.foam_remembered(S(b, zin.outputs["Foam"]), amount_k, k, history).socket, zout.inputs["Foam"])
+    return S(b, zout.outputs["Foam"])

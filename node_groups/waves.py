@@ -15,7 +15,9 @@ arbitrary points, and a separable matrix form on grids, tested against both.
 """
 from __future__ import annotations
 
-from .expr import clamp, floor, safe_div, sqrt, sin, cos
+from .expr import clamp, cos, exp, floor, greater, maximum, safe_div, sin, sqrt
+
+FOAM_SPAN = 3.0  # fade times the foam history covers: older foam weighs under e^-3 (5%)
 
 
 def wave_terms(x, y, t, amp, kx, ky, omega, phase, chop):
@@ -49,6 +51,26 @@ def jacobian(jxx, jyy, jxy):
 def foam_amount(J, threshold, softness):
     """Foam coverage in [0, 1]: 0 where J >= threshold, 1 once J is softness below it."""
     return clamp((threshold - J) / softness, 0.0, 1.0)
+
+
+def foam_history_samples(history, fade):
+    """Past instants the foam remembers besides now: history - 1, none when fade is 0."""
+    return (history - 1) * greater(fade, 0.0)
+
+
+def foam_history_time(t, k, history, fade):
+    """The k-th past instant: history samples spaced FOAM_SPAN * fade / history apart."""
+    return t - k * (FOAM_SPAN / history) * fade
+
+
+def foam_remembered(running, amount_k, k, history):
+    """Accumulated foam: the largest past amount faded by exp(-age / fade).
+
+    With samples one frame apart this equals the stateful bake
+    foam_n = max(amount_n, foam_(n-1) * exp(-dt / fade)) up to the e^-FOAM_SPAN tail, but needs
+    no state: any frame renders alone (farm chunks, scrubbing, a saved file).
+    """
+    return maximum(running, amount_k * exp(-FOAM_SPAN * k / history))
 
 
 def wrap_time(t, period):

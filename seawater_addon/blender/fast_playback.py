@@ -120,9 +120,7 @@ def update(obj, scene):
     me.attributes["position"].data.foreach_set("vector", pos.ravel())
     me.attributes[node_groups.sea.ATTR_HEIGHT].data.foreach_set("value", np.ascontiguousarray(pos[:, :, 2]).ravel())
     if params.choppiness > 0:
-        j = W.evaluate_grid_interleaved(waves, xs, xs, t, params.choppiness, ("jxx", "jyy", "jxy"), np.float32)
-        J = node_groups.waves.jacobian(j[:, :, 0], j[:, :, 1], j[:, :, 2])
-        amount = node_groups.waves.foam_amount(J, params.foam_threshold, params.foam_softness)
+        amount = W.foam_grid(waves, xs, xs, t, params, np.float32)
         me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", amount.astype(np.float32).ravel())
     me.update()
 

@@ -26,6 +26,8 @@ _INPUTS = {
     "Loop Period": "loop_period",
     "Foam Threshold": "foam_threshold",
     "Foam Softness": "foam_softness",
+    "Foam Fade": "foam_fade",
+    "Foam History": "foam_history",
 }
 
 

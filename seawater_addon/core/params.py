@@ -96,6 +96,8 @@ SEA_SPECS = (
     Spec("time_offset", float, 0.0, -1e6, 1e6, doc="Simulation time at frame 0, seconds"),
     Spec("foam_threshold", float, 0.6, -2.0, 2.0, doc="Foam where the Jacobian falls below this"),
     Spec("foam_softness", float, 0.3, 0.0, 10.0, lo_open=True, doc="Jacobian range over which foam fades in"),
+    Spec("foam_fade", float, 0.0, 0.0, 60.0, doc="Seconds foam lingers after a crest breaks (e-folding); 0: no memory"),
+    Spec("foam_history", int, 6, 1, 64, doc="Past instants the lingering foam is sampled at (cost: one Jacobian each)"),
 )
 
 

@@ -26,7 +26,8 @@ PRESETS = {
     "storm": {
         "description": "Gale (Beaufort 8, 19 m/s): fully developed sea, steep crests and foam",
         "sea": {"spectrum": "PIERSON_MOSKOWITZ", "wind_speed": 19.0, "fetch": 500_000.0, "choppiness": 1.8,
-                "waves": 48, "max_wavelength": 400.0, "foam_threshold": 0.5},
+                "waves": 48, "max_wavelength": 400.0, "foam_threshold": 0.5,
+                "foam_fade": 2.0, "foam_history": 4},
         "shading": {"roughness": 0.3, "water_color": (0.015, 0.04, 0.045), "absorption": (0.5, 0.1, 0.06)},
     },
     "sunset": {

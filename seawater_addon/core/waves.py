@@ -331,6 +331,33 @@ def jacobian(f):
     return waves_formula.jacobian(f["jxx"], f["jyy"], f["jxy"])
 
 
+def foam_grid(waves: WaveSet, xs, ys, t, params, dtype=np.float64):
+    """Foam on a regular grid at time t, remembering breaking crests for ``params.foam_fade`` s
+    (the same formulas as the node tree: node_groups.waves.foam_*)."""
+    wf = waves_formula
+
+    def amount(tk):
+        j = evaluate_grid_interleaved(waves, xs, ys, tk, params.choppiness, ("jxx", "jyy", "jxy"), dtype)
+        return wf.foam_amount(wf.jacobian(j[..., 0], j[..., 1], j[..., 2]), params.foam_threshold, params.foam_softness)
+
+    foam = amount(t)
+    for k in range(1, int(wf.foam_history_samples(params.foam_history, params.foam_fade)) + 1):
+        tk = wf.foam_history_time(t, k, params.foam_history, params.foam_fade)
+        foam = wf.foam_remembered(foam, amount(tk), k, params.foam_history)
+    return foam
+
+
+def foam_stateful(amounts, dt, fade):
+    """The baked alternative, for reference: foam_n = max(amount_n, foam_(n-1) exp(-dt / fade))
+    over a sequence of per-frame amounts (what a simulation cache would store)."""
+    out, prev = [], np.zeros_like(amounts[0])
+    decay = np.exp(-dt / fade) if fade > 0 else 0.0
+    for a in amounts:
+        prev = np.maximum(a, prev * decay)
+        out.append(prev)
+    return out
+
+
 def height_at(waves: WaveSet, x, y, t, chop=0.0, iterations=12):
     """Surface height at world points (x, y): what a script asks to float a boat.
 

@@ -76,6 +76,25 @@ def test_foam_appears_exactly_where_the_jacobian_folds(scene):
     assert np.array_equal((foam > 0)[clear], (J < params.foam_threshold)[clear])
 
 
+def test_lingering_foam_in_nodes_matches_numpy(scene, tmp_path):
+    """Foam that outlives its crest (foam_fade): nodes and numpy agree on any single frame, and
+    no frame needs the frames before it."""
+    params = SeaParams(waves=16, resolution=48, size=60.0, choppiness=2.5, wind_speed=14.0, seed=3,
+                       foam_fade=1.5, foam_history=5)
+    obj = sea_object.create_sea(scene.collection, params)
+    scene.frame_set(37)  # straight to the frame: no history is needed
+    foam = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM)
+    xs = W.grid_coordinates(params.size, params.resolution)
+    fps = scene.render.fps / scene.render.fps_base
+    want = W.foam_grid(W.as_stored(W.make_waves(params)), xs, xs, W.sim_time(params, 37 / fps), params)
+    assert np.max(np.abs(foam - want.ravel())) < 1e-3
+    _pos, f = reference(params, 37)
+    now = node_groups.waves.foam_amount(W.jacobian(f).ravel(), params.foam_threshold, params.foam_softness)
+    assert np.all(foam >= now - 1e-4) and np.mean(foam > now + 0.05) > 0.01  # it lingers
+    obj.seawater.foam_fade = 0.0  # no memory: back to the fold itself
+    assert np.max(np.abs(sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM) - now)) < 1e-3
+
+
 def test_height_attribute_and_uvs_for_the_shader(scene):
     obj = add(scene, waves=8, resolution=16)
     h = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_HEIGHT)

@@ -203,3 +203,48 @@ def test_geometry_and_detail_map_meet_without_a_gap():
     assert np.min(2 * np.pi / ws.k) >= 3.0 * 0.999
     coarse = SeaParams(size=1000.0, resolution=101, min_wavelength=1.0, max_wavelength=200.0)
     assert coarse.shortest_geometry_wavelength == pytest.approx(20.0)
+
+
+def _breaking_sea(**kw):
+    p = SeaParams(size=60.0, resolution=48, waves=16, wind_speed=14.0, choppiness=2.5, foam_threshold=0.6, **kw)
+    return p, W.as_stored(W.make_waves(p)), W.grid_coordinates(p.size, p.resolution)
+
+
+def _amount(waves, xs, t, p):
+    return W.foam_grid(waves, xs, xs, t, SeaParams(**{**p.__dict__, "foam_fade": 0.0}))
+
+
+def test_foam_without_fade_is_where_the_surface_folds_now():
+    p, waves, xs = _breaking_sea(foam_fade=0.0)
+    f = W.evaluate_grid(waves, xs, xs, 3.0, p.choppiness)
+    J = W.jacobian(f)
+    foam = W.foam_grid(waves, xs, xs, 3.0, p)
+    assert 0.02 < (foam > 0).mean() < 0.6  # the test sea does break, in places
+    assert np.array_equal(foam > 0, J < p.foam_threshold)
+    assert np.allclose(foam[J <= p.foam_threshold - p.foam_softness], 1.0)
+
+
+def test_remembered_foam_equals_a_frame_by_frame_bake():
+    """History samples one frame apart (span 3 fade times over 18 samples at 24 fps, fade 0.25 s)
+    reproduce the stateful accumulation a simulation bake would store, to its e^-3 tail."""
+    fps, fade, history = 24.0, 0.25, 18
+    p, waves, xs = _breaking_sea(foam_fade=fade, foam_history=history)
+    frames = np.arange(40, 101)
+    baked = W.foam_stateful([_amount(waves, xs, n / fps, p) for n in frames], 1 / fps, fade)
+    for n, bake in zip(frames[-3:], baked[-3:]):
+        live = W.foam_grid(waves, xs, xs, n / fps, p)
+        assert np.all(live <= bake + 1e-9)  # the window sees a subset of the bake's past
+        assert np.max(bake - live) <= np.exp(-3.0) + 1e-9
+        now = _amount(waves, xs, n / fps, p)
+        assert np.all(live >= now) and (live > now + 0.05).mean() > 0.01  # foam outlives its crest
+
+
+def test_foam_fades_with_the_e_folding_time():
+    """A crest that broke 2 fade times ago leaves exp(-2) of its foam (samples land on it)."""
+    fade, history = 1.0, 6  # samples every 0.5 s
+    p, waves, xs = _breaking_sea(foam_fade=fade, foam_history=history)
+    t = 5.0
+    then = _amount(waves, xs, t - 2.0, p)
+    live = W.foam_grid(waves, xs, xs, t, p)
+    assert np.all(live >= then * np.exp(-2.0) - 1e-9)
+    assert np.all(live <= 1.0)
