@@ -207,7 +207,8 @@ def greater(a, c):
     """1.0 where a > c, else 0.0."""
     if _is_node(a, c):
         return _math(_builder(a, c), "GREATER_THAN", a, c)
-    return (np.asarray(a) > c).astype(np.float64)
+    dt = np.result_type(a, c)
+    return (np.asarray(a) > c).astype(dt if dt.kind == "f" else np.float64)  # float32 stays float32
 
 
 def safe_div(a, c):
@@ -223,7 +224,7 @@ def safe_div(a, c):
 def dot(u, v):
     if _is_node(u, v):
         return _vmath(_builder(u, v), "DOT_PRODUCT", u, v, out="Value")
-    return np.sum(np.asarray(u) * np.asarray(v), axis=-1)
+    return np.einsum("...i,...i->...", u, v)  # no (N, 3) temporary
 
 
 def scale(v, s):

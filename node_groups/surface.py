@@ -11,6 +11,11 @@
 * Specular (Eqs. 5-6): the Cook-Torrance lobe with a Beckmann distribution, evaluated for the
   sun's actual direction (``Sun Direction``, driven from the sun object) and added as
   emission; the sun lamp itself is kept out of glossy rays so the highlight is counted once.
+* Depth colour in Cycles: ``Shader Through Volume`` leaves the refracted light uncoloured and
+  ``Volume`` absorbs it along each ray's real path (Beer-Lambert per RGB channel, the same
+  coefficients). Shadow rays pass unabsorbed: the sea casts no shadow, and the sun's light on
+  a floor is the caustics image's business.
+  EEVEE's ``Shader`` applies the absorption at the surface for a path to a flat floor.
 * The ``Debug`` output shows one term (``Debug`` input, see DEBUG) as emission, for the tests.
   It is a separate output so renders compile none of it unless a material output uses it.
 """
@@ -21,7 +26,7 @@ from .expr import Sock, dot, equal, maximum, normalize, scale, splat, vexp, vmix
 from .groups import add_interface, get_or_create_tree
 
 NAME = "SeaWater Surface"
-VERSION = 4
+VERSION = 5  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9}
@@ -49,7 +54,8 @@ INPUTS = (
 )
 # Terms also available as plain values, for AOV passes (compiled only where something uses them).
 PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
-OUTPUTS = (("Shader", "SHADER"), ("Debug", "SHADER"), *PASSES)
+OUTPUTS = (("Shader", "SHADER"), ("Shader Through Volume", "SHADER"), ("Volume", "SHADER"), ("Debug", "SHADER"),
+           *PASSES)
 
 
 def ensure():
@@ -108,31 +114,49 @@ def _build(tree):
     d = 20
     glossy = _shader(b, "ShaderNodeBsdfGlossy", d, Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0, Normal=N)
     glossy.distribution = "SHARP" if "SHARP" in _enum(glossy, "distribution") else "GGX"
-    refraction = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
-    refraction.distribution = "SHARP" if "SHARP" in _enum(refraction, "distribution") else "GGX"
-    b.link(transmittance.socket, refraction.inputs["Color"])
     # Light scattered back by the water body: a Lambertian lobe whose albedo is the water
     # colour, lit by sun and sky like everything else (so it scales with the light).
     body = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=N_geo)
     b.link((_color(b, inp("Water Color", True)) * deep).socket, body.inputs["Color"])
-    # transmitted = refraction (if on) + scattered body colour
-    refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
-    add_body = _shader(b, "ShaderNodeAddShader", d + 2)
-    _pair(b, add_body, refraction.outputs["BSDF"], body.outputs["BSDF"])
-    _pair(b, refr_mix, body.outputs["BSDF"], add_body.outputs["Shader"])
-    fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=refl_w)
-    _pair(b, fres, refr_mix.outputs["Shader"], glossy.outputs["BSDF"])
-
     highlight = _shader(b, "ShaderNodeEmission", d + 3)
     b.link((_color(b, inp("Sun Color", True)) * splat(spec * inp("Specular"))).socket, highlight.inputs["Color"])
     highlight.inputs["Strength"].default_value = 1.0
-    lit = _shader(b, "ShaderNodeAddShader", d + 4)
-    _pair(b, lit, fres.outputs["Shader"], highlight.outputs["Emission"])
-
     foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=1.0, Normal=N_geo)
     b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
-    foam_mix = _shader(b, "ShaderNodeMixShader", d + 5, Fac=inp("Foam") * inp("Foam Amount"))
-    _pair(b, foam_mix, lit.outputs["Shader"], foam_bsdf.outputs["BSDF"])
+    foam_fac = inp("Foam") * inp("Foam Amount")
+
+    def surface_shader(refraction_color):
+        """foam_mix(refl F Glossy + (1 - refl F)(refraction + body) + highlight)."""
+        refraction = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
+        refraction.distribution = "SHARP" if "SHARP" in _enum(refraction, "distribution") else "GGX"
+        if isinstance(refraction_color, Sock):
+            b.link(refraction_color.socket, refraction.inputs["Color"])
+        else:
+            refraction.inputs["Color"].default_value = refraction_color
+        refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
+        add_body = _shader(b, "ShaderNodeAddShader", d + 2)
+        _pair(b, add_body, refraction.outputs["BSDF"], body.outputs["BSDF"])
+        _pair(b, refr_mix, body.outputs["BSDF"], add_body.outputs["Shader"])
+        fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=refl_w)
+        _pair(b, fres, refr_mix.outputs["Shader"], glossy.outputs["BSDF"])
+        lit = _shader(b, "ShaderNodeAddShader", d + 4)
+        _pair(b, lit, fres.outputs["Shader"], highlight.outputs["Emission"])
+        foam_mix = _shader(b, "ShaderNodeMixShader", d + 5, Fac=foam_fac)
+        _pair(b, foam_mix, lit.outputs["Shader"], foam_bsdf.outputs["BSDF"])
+        return foam_mix.outputs["Shader"]
+
+    at_surface = surface_shader(transmittance)
+    through_volume = surface_shader((1.0, 1.0, 1.0, 1.0))
+
+    # The volume: absorption coefficient sigma_a = Density * (1 - Color) per channel.
+    absorb = inp("Absorption", True)
+    a_max = maximum(maximum(maximum(dot(absorb, (1.0, 0.0, 0.0)), dot(absorb, (0.0, 1.0, 0.0))),
+                            dot(absorb, (0.0, 0.0, 1.0))), 1e-6)
+    light_path = b.node("ShaderNodeLightPath", depth=d)
+    not_shadow = 1.0 - Sock(b, light_path.outputs["Is Shadow Ray"])
+    volume = _shader(b, "ShaderNodeVolumeAbsorption", d + 2)
+    b.link((splat(1.0) - scale(absorb, 1.0 / a_max)).socket, volume.inputs["Color"])
+    b.link((a_max * not_shadow * refr_on).socket, volume.inputs["Density"])
 
     # Debug channels as emission.
     dbg = inp("Debug")
@@ -145,7 +169,9 @@ def _build(tree):
     debug = _shader(b, "ShaderNodeEmission", d + 5, Strength=1.0)
     b.link(value.socket, debug.inputs["Color"])
     gout = b.node("NodeGroupOutput", depth=d + 7)
-    b.link(foam_mix.outputs["Shader"], gout.inputs["Shader"])
+    b.link(at_surface, gout.inputs["Shader"])
+    b.link(through_volume, gout.inputs["Shader Through Volume"])
+    b.link(volume.outputs["Volume"], gout.inputs["Volume"])
     b.link(debug.outputs["Emission"], gout.inputs["Debug"])
     for (name, _kind), term in zip(PASSES, (F, D, G, spec, R, T)):
         b.link(term.socket, gout.inputs[name])

@@ -18,7 +18,8 @@ input_socket, output_socket = node_groups.expr.input_socket, node_groups.expr.ou
 MATERIAL = "SeaWater"
 GROUP_NODE = "SeaWater Surface"
 DETAIL_IMAGE = "SeaWater Detail Normals"
-DEBUG_OUTPUT = "SeaWater Debug Output"
+# One output per engine: EEVEE absorbs at the surface, Cycles in a volume along the real path.
+OUTPUTS = {"EEVEE": "SeaWater Output EEVEE", "CYCLES": "SeaWater Output Cycles"}
 
 # shading setting -> surface group input
 _SOCKETS = {
@@ -61,11 +62,26 @@ def add_passes(material, view_layer):
 
 def set_debug(material, channel=None):
     """Show one term of the light model (a key of node_groups.surface.DEBUG) or the shader."""
-    nt = material.node_tree
     surface_node(material).inputs["Debug"].default_value = surface.DEBUG[channel] if channel else 0
-    debug_out = nt.nodes[DEBUG_OUTPUT]
-    main = next(n for n in nt.nodes if n.bl_idname == "ShaderNodeOutputMaterial" and n != debug_out)
-    (debug_out if channel else main).is_active_output = True
+    material["seawater_debug"] = channel or ""
+    _wire_outputs(material)
+
+
+def _wire_outputs(material):
+    """Feed each engine's output: the debug emission, or the shader (and in Cycles the volume)."""
+    nt = material.node_tree
+    group = surface_node(material)
+    debug = bool(material.get("seawater_debug"))
+    volume = bool(material.get("seawater_volume", True))
+    for engine, name in OUTPUTS.items():
+        out = nt.nodes[name]
+        through_volume = engine == "CYCLES" and volume and not debug
+        shader = "Debug" if debug else "Shader Through Volume" if through_volume else "Shader"
+        _link(nt, group.outputs[shader], out.inputs["Surface"])
+        for link in list(out.inputs["Volume"].links):
+            nt.links.remove(link)
+        if through_volume:
+            _link(nt, group.outputs["Volume"], out.inputs["Volume"])
 
 
 def apply_shading(material, shading: dict, only=None):
@@ -78,6 +94,9 @@ def apply_shading(material, shading: dict, only=None):
         if socket in ("Water Color",):
             v = (*v, 1.0)
         node.inputs[socket].default_value = v if isinstance(v, tuple) else float(v)
+    if only is None or "volume" in only:
+        material["seawater_volume"] = bool(shading["volume"])
+        _wire_outputs(material)
     nmap = material.node_tree.nodes.get("Detail Normal Map")
     if nmap is not None and (only is None or "normal_map_strength" in only):
         nmap.inputs["Strength"].default_value = shading["normal_map_strength"]
@@ -108,14 +127,20 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     group.node_tree = surface.ensure()
     group.name = group.label = GROUP_NODE
     group.location = (400, 0)
-    out = nt.nodes.new("ShaderNodeOutputMaterial")
-    out.location = (700, 0)
-    _link(nt, group.outputs["Shader"], out.inputs["Surface"])
-    debug_out = nt.nodes.new("ShaderNodeOutputMaterial")
-    debug_out.name = debug_out.label = DEBUG_OUTPUT
-    debug_out.location = (700, -200)
-    _link(nt, group.outputs["Debug"], debug_out.inputs["Surface"])
-    out.is_active_output = True
+    for i, (engine, out_name) in enumerate(OUTPUTS.items()):
+        out = nt.nodes.new("ShaderNodeOutputMaterial")
+        out.name = out.label = out_name
+        out.target = engine
+        out.location = (700, -200 * i)
+        out.is_active_output = True
+    # EEVEE: the sea is one interface, not a closed object; its automatic thickness models a
+    # second (exit) interface and applied the water's transmittance twice (measured: the floor
+    # at 1 m came out exp(-2 a) instead of Cycles' exp(-a)). A thickness of 0 makes it thin.
+    thin = nt.nodes.new("ShaderNodeValue")
+    thin.name = thin.label = "SeaWater Thin Interface"
+    thin.outputs[0].default_value = 0.0
+    thin.location = (500, -350)
+    _link(nt, thin.outputs[0], nt.nodes[OUTPUTS["EEVEE"]].inputs["Thickness"])
 
     foam = nt.nodes.new("ShaderNodeAttribute")
     foam.attribute_name = node_groups.sea.ATTR_FOAM

@@ -39,10 +39,11 @@ def caustics(waves: WaveSet, tile: float, t: float, sun_dir, depth: float, size:
         raise ParameterError(f"depth: expected a number > 0 metres, got {depth!r}")
     if not 8 <= size <= 8192:
         raise ParameterError(f"size: expected an integer 8..8192, got {size!r}")
-    P, A = _surface(waves, tile, t, chop, size * oversample)
+    # float32 throughout: the image is float32, and half the memory traffic is half the time
+    P, A = _surface(waves, tile, t, chop, size * oversample, np.float32)
     Nrm = A / np.linalg.norm(A, axis=-1, keepdims=True)
-    I = np.broadcast_to(-L, Nrm.shape)
-    T, tir = optics.refract(I, Nrm, 1.0, ior)
+    L = L.astype(np.float32)
+    T, tir = optics.refract(-L, Nrm, 1.0, ior)
     cos_i = np.clip(optics.dot(Nrm, L), 0.0, 1.0)
     F, _ = optics.fresnel(cos_i, 1.0, ior)
     flux = (1.0 - F) * np.maximum(optics.dot(A, L), 0.0) * (1.0 - tir)  # per unit rest area, per E
@@ -52,25 +53,26 @@ def caustics(waves: WaveSet, tile: float, t: float, sun_dir, depth: float, size:
     # Splat into texels (wrapping): texel (i, j) covers x in [-tile/2 + i tile/size, ...).
     u = (hit_x + tile / 2) / tile * size - 0.5
     v = (hit_y + tile / 2) / tile * size - 0.5
-    i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+    i0, j0 = np.floor(u), np.floor(v)
     fu, fv = u - i0, v - j0
-    idx, wts = [], []
-    for di, wu in ((0, 1 - fu), (1, fu)):
-        for dj, wv in ((0, 1 - fv), (1, fv)):
-            idx.append(((j0 + dj) % size) * size + (i0 + di) % size)
-            wts.append(flux * wu * wv)
-    acc = np.bincount(np.concatenate(idx), weights=np.concatenate(wts), minlength=size * size)
+    i0, j0 = i0.astype(np.int32) % size, j0.astype(np.int32) % size
+    i1, j1 = (i0 + 1) % size, (j0 + 1) % size
+    acc = np.zeros(size * size)
+    for jj, wv in ((j0, 1 - fv), (j1, fv)):
+        row, fw = jj * size, flux * wv
+        for ii, wu in ((i0, 1 - fu), (i1, fu)):
+            acc += np.bincount(row + ii, weights=fw * wu, minlength=size * size)
     # Each sample carries flux for rest area (tile/n)^2; each texel has area (tile/size)^2.
     intensity = acc * (1.0 / oversample) ** 2 / L[2]
     return intensity.reshape(size, size).astype(np.float32)
 
 
-def _surface(waves: WaveSet, tile, t, chop, n):
+def _surface(waves: WaveSet, tile, t, chop, n, dtype=np.float64):
     """Displaced points P and area vectors A (per unit rest area) on an n x n open lattice."""
     xs = -tile / 2 + (np.arange(n) + 0.5) * tile / n  # the tile's period, no duplicated edge
-    f = evaluate_grid_interleaved(waves, xs, xs, t, chop, _FIELDS)
+    f = evaluate_grid_interleaved(waves, xs, xs, t, chop, _FIELDS, dtype)
     fields = {name: f[:, :, c].ravel() for c, name in enumerate(_FIELDS)}
-    X, Y = np.meshgrid(xs, xs, indexing="ij")
+    X, Y = np.meshgrid(xs.astype(dtype), xs.astype(dtype), indexing="ij")
     P = np.stack([X.ravel() + fields["dx"], Y.ravel() + fields["dy"], fields["height"]], -1)
     return P, area_vectors(fields)
 

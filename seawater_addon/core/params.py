@@ -202,6 +202,7 @@ SHADING_SPECS = (
     Spec("water_color", tuple, (0.02, 0.12, 0.16), length=3, doc="Colour the water body scatters back (linear RGB)"),
     Spec("absorption", tuple, (0.45, 0.07, 0.03), length=3, doc="Absorption per metre, RGB (Beer-Lambert)"),
     Spec("floor_depth", float, 1000.0, 0.0, 1e6, doc="Depth of a flat sea floor under the surface, metres"),
+    Spec("volume", bool, True, doc="Cycles: absorb along each ray's real path in a volume (EEVEE: at the surface)"),
     Spec("reflection", bool, True, doc="Reflect sky and scene (Eq. 2)"),
     Spec("refraction", bool, True, doc="Refract into the water (Eq. 3)"),
     Spec("specular", bool, True, doc="The sun's Cook-Torrance highlight (Eqs. 5-6)"),

@@ -2,26 +2,45 @@
 """Built-in sea presets: physically sensible sets of sea and shading values.
 
 Wind and fetch follow the usual sea states (Beaufort 1, 4 and 8; Hs from the spectra: about
-0.02 m, 1.2 m and 5 m). Water colours and absorption: clear ocean water absorbs red
-strongly (~0.45 /m at 650 nm, Pope & Fry 1997), coastal water more in blue-green.
+0.02 m, 1.2 m and 5 m). Absorption per RGB channel comes from :func:`water_absorption`:
+pure water (Pope & Fry 1997) plus dissolved organic matter (Bricaud, Morel & Prieur 1981).
+The water presets (clear_ocean, coastal, tropical_shallows) differ in that organic matter.
 A scene file names one with a top-level ``preset = "storm"``; its own keys then override.
 """
 from __future__ import annotations
 
+import math
+
 from .params import ParameterError
+
+RGB_NM = (650.0, 550.0, 450.0)  # the wavelength each channel stands for
+# Pure water absorption, 1/m, Pope & Fry (1997), Appl. Opt. 36(33), at RGB_NM.
+PURE_WATER = (0.340, 0.0565, 0.00922)
+CDOM_SLOPE = 0.014  # 1/nm: a_g(l) = a_g(440) exp(-S (l - 440)), Bricaud et al. (1981)
+# a_g(440) in 1/m, typical of each water (open ocean ~0.01, reef lagoons ~0.03, coasts ~0.3).
+CDOM_440 = {"clear_ocean": 0.01, "tropical_shallows": 0.03, "coastal": 0.3}
+
+
+def water_absorption(cdom_440: float):
+    """Absorption coefficients (R, G, B) per metre of water with ``cdom_440`` 1/m of dissolved
+    organic matter at 440 nm."""
+    return tuple(round(a_w + cdom_440 * math.exp(-CDOM_SLOPE * (nm - 440.0)), 4) for a_w, nm in zip(PURE_WATER, RGB_NM))
+
+
+OCEAN = water_absorption(CDOM_440["clear_ocean"])
 
 PRESETS = {
     "calm": {
         "description": "Glassy calm: light air (Beaufort 1), long swell only",
         "sea": {"spectrum": "PIERSON_MOSKOWITZ", "wind_speed": 2.0, "fetch": 20_000.0, "choppiness": 0.0,
                 "waves": 12, "max_wavelength": 60.0},
-        "shading": {"roughness": 0.06, "water_color": (0.01, 0.04, 0.06), "absorption": (0.45, 0.07, 0.03)},
+        "shading": {"roughness": 0.06, "water_color": (0.01, 0.04, 0.06), "absorption": OCEAN},
     },
     "moderate": {
         "description": "Moderate breeze (Beaufort 4, 7 m/s), fetch-limited JONSWAP sea",
         "sea": {"spectrum": "JONSWAP", "wind_speed": 7.0, "fetch": 100_000.0, "choppiness": 0.7, "waves": 24,
                 "max_wavelength": 150.0},
-        "shading": {"roughness": 0.15, "water_color": (0.01, 0.05, 0.07), "absorption": (0.45, 0.07, 0.03)},
+        "shading": {"roughness": 0.15, "water_color": (0.01, 0.05, 0.07), "absorption": OCEAN},
     },
     "storm": {
         "description": "Gale (Beaufort 8, 19 m/s): fully developed sea, steep crests and foam",
@@ -34,13 +53,24 @@ PRESETS = {
         "description": "A gentle sea under a low sun: long glitter path, warm light",
         "sea": {"spectrum": "JONSWAP", "wind_speed": 4.0, "fetch": 50_000.0, "choppiness": 0.4, "waves": 24,
                 "max_wavelength": 100.0},
-        "shading": {"roughness": 0.12, "water_color": (0.008, 0.025, 0.04), "absorption": (0.45, 0.07, 0.03)},
+        "shading": {"roughness": 0.12, "water_color": (0.008, 0.025, 0.04), "absorption": OCEAN},
+    },
+    "clear_ocean": {
+        "description": "Water only: clear open-ocean water (blue, red gone within a few metres)",
+        "sea": {},
+        "shading": {"water_color": (0.005, 0.03, 0.07), "absorption": OCEAN},
+    },
+    "coastal": {
+        "description": "Water only: coastal water rich in dissolved organic matter (green, murky)",
+        "sea": {},
+        "shading": {"water_color": (0.02, 0.05, 0.03), "absorption": water_absorption(CDOM_440["coastal"])},
     },
     "tropical_shallows": {
         "description": "Clear water a few metres over sand: short fetch, finite depth",
         "sea": {"spectrum": "JONSWAP", "wind_speed": 4.0, "fetch": 5_000.0, "depth": 3.0, "choppiness": 0.3,
                 "waves": 24, "max_wavelength": 40.0},
-        "shading": {"roughness": 0.1, "water_color": (0.02, 0.09, 0.09), "absorption": (0.35, 0.06, 0.03)},
+        "shading": {"roughness": 0.1, "water_color": (0.02, 0.09, 0.09),
+                    "absorption": water_absorption(CDOM_440["tropical_shallows"])},
     },
 }
 

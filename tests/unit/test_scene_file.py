@@ -84,3 +84,16 @@ def test_presets_are_physically_sensible_and_nameable():
     assert over.sea.wind_speed == 15.0 and over.sea.choppiness == PRESETS["storm"]["sea"]["choppiness"]
     with pytest.raises(ParameterError, match="p.toml: preset: expected one of 'calm'"):
         parse_scene({"preset": "hurricane"}, "p.toml")
+
+
+def test_water_absorption_is_pure_water_plus_organic_matter():
+    from seawater_addon.core import presets as P
+
+    # Pope & Fry (1997) at 650, 550, 450 nm, typed in from the paper
+    assert P.water_absorption(0.0) == pytest.approx((0.340, 0.0565, 0.00922), abs=1e-4)
+    # organic matter: 0.1 /m at 440 nm is exp(-0.014 * 10) of that at 450 nm
+    blue = P.water_absorption(0.1)[2] - P.water_absorption(0.0)[2]
+    assert blue == pytest.approx(0.1 * 0.86936, abs=1e-4)
+    a = {k: P.PRESETS[k]["shading"]["absorption"] for k in ("clear_ocean", "tropical_shallows", "coastal")}
+    assert a["clear_ocean"][2] < a["tropical_shallows"][2] < a["coastal"][2]  # blue dims as the water turns
+    assert all(v[0] > v[1] for v in a.values())  # red always goes first
