@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import normal_maps, sea_eval, shader_cost
+from . import effects, normal_maps, sea_eval, shader_cost
 from .common import machine, write_json
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -48,6 +48,8 @@ def markdown(data):
     for r in data["shader_cost"]:
         out.append(f"| {r['engine']} | {r['samples']} | {r['resolution'][0]}x{r['resolution'][1]} | "
                    f"{r['sea_ms']:.0f} | {r['principled_ms']:.0f} | {r['ratio']:.2f}x |")
+    if "effects" in data:
+        out += ["", effects.markdown(data["effects"]).rstrip("\n")]
     return "\n".join(out) + "\n"
 
 
@@ -63,6 +65,7 @@ def main():
     data["figure9"] = sea_eval.figure9(a.quick)
     data["normal_maps"] = normal_maps.run(a.quick)
     data["shader_cost"] = shader_cost.run(ROOT, a.quick)
+    data["effects"] = effects.run(a.quick)
     data["machine"] = machine()
     js = write_json(out / "results.json", data)
     png = out / "figure9.png"

@@ -34,8 +34,12 @@ def _world(obj):
     return obj.matrix_basis if obj.parent is None else obj.matrix_world
 
 
-def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333):
-    """Give ``floor`` (a flat plane at its depth) a caustics image driven by the sea and sun."""
+def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333, absorption=(0.0, 0.0, 0.0)):
+    """Give ``floor`` (a flat plane at its depth) a caustics image driven by the sea and sun.
+
+    The image also carries the water's absorption on the sun's way down (Beer-Lambert per RGB
+    channel along the mean refracted sun ray); the view's way up is the sea material's.
+    """
     img = bpy.data.images.new(floor.name + " Caustics", size, size, float_buffer=True, is_data=True)
     img.colorspace_settings.name = "Non-Color"
     mat = floor.active_material
@@ -60,7 +64,7 @@ def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333):
     nt.links.new(tex.outputs["Color"], input_socket(mix, "B_Color"))
     nt.links.new(output_socket(mix, "Result_Color"), bsdf.inputs["Base Color"])
     floor[KEY] = json.dumps({"sea": asdict(sea), "sun": sun.name, "tile": tile, "size": size, "ior": ior,
-                             "image": img.name})
+                             "absorption": list(absorption), "image": img.name})
     update(floor, scene)
     return img
 
@@ -73,17 +77,24 @@ def update(floor, scene):
     if sun is None or img is None:
         return
     L = np.array(_world(sun).col[2][:3])
+    rgba = np.ones((cfg["size"], cfg["size"], 4), np.float32)
     if L[2] <= 0.01:
-        intensity = np.zeros((cfg["size"], cfg["size"]), np.float32)  # the sun is down: no caustics
+        rgba[..., :3] = 0.0  # the sun is down: no caustics
     else:
         t = W.sim_time(sea, scene.frame_current / (scene.render.fps / scene.render.fps_base))
-        depth = -_world(floor).translation.z
-        intensity = caustics(caustic_waves(sea, cfg["tile"], cfg["size"]), cfg["tile"], t, L, max(depth, 1e-3),
+        depth = max(-_world(floor).translation.z, 1e-3)
+        intensity = caustics(caustic_waves(sea, cfg["tile"], cfg["size"]), cfg["tile"], t, L, depth,
                              cfg["size"], chop=sea.choppiness, ior=cfg["ior"])
-    rgba = np.ones((cfg["size"], cfg["size"], 4), np.float32)
-    rgba[..., :3] = intensity[..., None]  # rows along +y: Blender's bottom-up image order
+        down = np.exp(-np.asarray(cfg.get("absorption", (0.0, 0.0, 0.0))) * sun_path(L, depth, cfg["ior"]))
+        rgba[..., :3] = intensity[..., None] * down  # rows along +y: Blender's bottom-up image order
     img.pixels.foreach_set(rgba.ravel())
     img.update()
+
+
+def sun_path(L, depth, ior):
+    """Length of the sun's refracted ray from a flat surface down to ``depth`` (Snell)."""
+    sin_t = np.sqrt(max(0.0, 1.0 - L[2] ** 2 / np.dot(L, L))) / ior
+    return depth / np.sqrt(1.0 - sin_t**2)
 
 
 @persistent

@@ -66,7 +66,7 @@ def _fill(scene, spec: SceneSpec):
         floor = _floor(scene, spec)
         if spec.floor["caustics"]:
             caustics_floor.attach(scene, floor, spec.sea, sun, spec.floor["caustics_tile"], spec.floor["caustics_size"],
-                                  spec.shading["ior"])
+                                  spec.shading["ior"], spec.shading["absorption"])
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
     render_setup.configure(scene, r["engine"], samples=r["samples"], resolution=r["resolution"],

@@ -27,13 +27,23 @@ def pixels(floor):
     img = bpy.data.images[json.loads(floor[caustics_floor.KEY])["image"]]
     px = np.empty(len(img.pixels), np.float32)
     img.pixels.foreach_get(px)
-    return px.reshape(img.size[1], img.size[0], 4)[..., 0]
+    return px.reshape(img.size[1], img.size[0], 4)[..., :3]
+
+
+def sun_way_down(sun_z, depth, ior, absorption):
+    """exp(-a * path): the sun's refracted ray, hand-derived from Snell's law for a flat surface."""
+    cos_t = np.sqrt(1.0 - (1.0 - sun_z**2) / ior**2)
+    return np.exp(-np.asarray(absorption) * depth / cos_t)
 
 
 def test_floor_caustics_conserve_the_transmitted_flux_and_move(built):
     scene, floor = built
-    a = pixels(floor).copy()
+    rgb = pixels(floor).copy()
     cfg = json.loads(floor[caustics_floor.KEY])
+    down = sun_way_down(np.sin(np.radians(70.0)), 3.0, cfg["ior"], cfg["absorption"])
+    assert cfg["absorption"][0] > 0.3  # the default water: red goes first on the way down
+    assert np.allclose(rgb / down, (rgb / down)[..., :1], rtol=1e-4, atol=1e-6)  # one pattern, tinted
+    a = rgb[..., 0] / down[0]
     sea = SeaParams(**cfg["sea"])
     sun = np.array(caustics_floor._world(scene.objects[cfg["sun"]]).col[2][:3])
     assert sun[2] == pytest.approx(np.sin(np.radians(70.0)), abs=1e-6)
@@ -41,7 +51,7 @@ def test_floor_caustics_conserve_the_transmitted_flux_and_move(built):
     assert a.std() > 0.02
     assert a.mean() == pytest.approx(transmitted_fraction(ws, cfg["tile"], 1 / 24, sun, sea.choppiness, n=64), rel=0.01)
     scene.frame_set(20)  # the frame-change handler refreshes the pattern
-    assert np.abs(pixels(floor) - a).mean() > 0.01  # the pattern moved with the waves
+    assert np.abs(pixels(floor)[..., 0] / down[0] - a).mean() > 0.01  # the pattern moved with the waves
 
 
 def test_floor_material_multiplies_albedo_by_the_caustics(built):
