@@ -1,5 +1,6 @@
 """Presets and render setup, as the panel's buttons run them."""
 import bpy
+import numpy as np
 import pytest
 
 from seawater_addon.blender import sea_object, shading
@@ -19,10 +20,14 @@ def test_presets_set_the_sea_and_its_colours(sea, name):
     before = sea_object.evaluated_positions(sea).copy()
     assert bpy.ops.seawater.apply_preset(name=name) == {"FINISHED"}
     p = PRESETS[name]
-    assert sea.seawater.wind_speed == pytest.approx(p["sea"]["wind_speed"])
+    if p["sea"]:
+        assert sea.seawater.wind_speed == pytest.approx(p["sea"]["wind_speed"])
+    else:  # a water preset (clear_ocean, coastal) leaves the waves alone
+        assert np.allclose(sea_object.evaluated_positions(sea), before, atol=1e-5)
     assert sea.seawater.resolution == 16  # not part of a preset: the artist's grid stays
     node = shading.surface_node(sea.active_material)
     assert tuple(node.inputs["Water Color"].default_value)[:3] == pytest.approx(p["shading"]["water_color"])
+    assert tuple(node.inputs["Absorption"].default_value) == pytest.approx(p["shading"]["absorption"])
     assert sea_object.evaluated_positions(sea).shape == before.shape
 
 
