@@ -3,7 +3,8 @@
 
 Wind and fetch follow the usual sea states (Beaufort 1, 4 and 8; Hs from the spectra: about
 0.02 m, 1.2 m and 5 m). Absorption per RGB channel comes from :func:`water_absorption`:
-pure water (Pope & Fry 1997) plus dissolved organic matter (Bricaud, Morel & Prieur 1981).
+pure water (Pope & Fry 1997) plus dissolved organic matter (Bricaud, Morel & Prieur 1981);
+only the storm's is a hand-set guess for stirred-up water.
 The water presets (clear_ocean, coastal, tropical_shallows) differ in that organic matter.
 A scene file names one with a top-level ``preset = "storm"``; its own keys then override.
 """
