@@ -45,6 +45,24 @@ def ours(scene, resolution, waves, playback="NODES", choppiness=0.5):
     return ms, n, normals_ms
 
 
+BAKED_FRAMES = list(range(2, 13))
+
+
+def baked(scene, resolution, waves, choppiness=0.5):
+    """Frame cost of our sea played from its Geometry Nodes bake (seawater.bake_sea)."""
+    _clear()
+    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=resolution, waves=waves, size=200.0,
+                                                            choppiness=choppiness))
+    bpy.context.view_layer.objects.active = obj
+    scene.frame_start, scene.frame_end = 1, BAKED_FRAMES[-1]
+    assert bpy.ops.seawater.bake_sea() == {"FINISHED"}
+    it = iter(BAKED_FRAMES * 10)
+    ms = median_ms(lambda: scene.frame_set(next(it)), repeats=5)
+    bpy.ops.seawater.free_bake()
+    scene.frame_start, scene.frame_end = 1, 250
+    return ms
+
+
 def ocean(scene, resolution):
     """Blender's Ocean modifier, its time animated by keyframes (as an artist would)."""
     _clear()
@@ -79,11 +97,13 @@ def run(quick=False):
             g_ms, g_n, _ = ours(scene, n, k, "NODES")
             f_ms, f_n, normals_ms = ours(scene, n, k, "NUMPY")
             assert g_n == f_n == o_n, (g_n, f_n, o_n)
+            b_ms = baked(scene, n, k) if k == ks[-1] else float("nan")
             row = {"grid": n, "vertices": g_n, "waves": k, "nodes_ms": g_ms, "numpy_ms": f_ms,
-                   "normals_ms": normals_ms, "ocean_ms": o_ms,
+                   "normals_ms": normals_ms, "ocean_ms": o_ms, "baked_ms": b_ms,
                    "nodes_vs_ocean": o_ms / g_ms, "numpy_vs_ocean": o_ms / f_ms}
             rows.append(row)
             print(f"{g_n:8d} vertices K={k:3d}: nodes {g_ms:7.1f} ms | numpy playback {f_ms:6.1f} ms "
+                  f"| baked {b_ms:6.2f} ms "
                   f"(+{normals_ms:5.1f} ms if normals are drawn) | Ocean modifier {o_ms:7.1f} ms | "
                   f"Ocean/nodes {o_ms / g_ms:5.2f}x, Ocean/numpy {o_ms / f_ms:6.2f}x")
     # The paper's pure height field (choppiness 0) needs one field instead of six.

@@ -191,6 +191,11 @@ def cos(x):
     return _math(x.b, "COSINE", x) if _is_node(x) else np.cos(x)
 
 
+def muladd(a, c, d):
+    """a * c + d in one node (Math MULTIPLY_ADD): one pass over a field instead of two."""
+    return _math(_builder(a, c, d), "MULTIPLY_ADD", a, c, d) if _is_node(a, c, d) else a * c + d
+
+
 def minimum(a, c):
     return _math(_builder(a, c), "MINIMUM", a, c) if _is_node(a, c) else np.minimum(a, c)
 

@@ -10,10 +10,12 @@ with Blender alone. Needs bpy (only when called).
 from __future__ import annotations
 
 from . import expr, waves
+from .expr import greater
 from .groups import add_interface, get_or_create_tree
 
 NAME = "SeaWater Sea"
-VERSION = 2  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 3  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+# 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_terms
@@ -62,15 +64,25 @@ def _build(tree):
     for axis in ("X", "Y"):
         b.link(gin.outputs["Size"], grid.inputs[f"Size {axis}"])
         b.link(gin.outputs["Resolution"], grid.inputs[f"Vertices {axis}"])
-    uv = b.node("GeometryNodeStoreNamedAttribute", depth=2, data_type="FLOAT2", domain="CORNER")
-    uv.inputs["Name"].default_value = UV_MAP
-    b.link(grid.outputs["Mesh"], uv.inputs["Geometry"])
-    b.link(grid.outputs["UV Map"], uv.inputs["Value"])
-
     pos = b.node("GeometryNodeInputPosition", depth=1)
     sep = b.node("ShaderNodeSeparateXYZ", depth=2)
     b.link(pos.outputs["Position"], sep.inputs["Vector"])
     x, y = S(b, sep.outputs["X"]), S(b, sep.outputs["Y"])
+
+    # UV = rest position / size + 1/2, the grid's own UVs: read from the point positions it
+    # costs a gather per corner, a third of evaluating the grid's "UV Map" field there.
+    inv = 1.0 / inp("Size")
+    scale = b.node("ShaderNodeCombineXYZ", depth=3)
+    b.link(inv.socket, scale.inputs["X"])
+    b.link(inv.socket, scale.inputs["Y"])
+    uv_vec = b.node("ShaderNodeVectorMath", depth=4, operation="MULTIPLY_ADD")
+    b.link(pos.outputs["Position"], expr.input_socket(uv_vec, "Vector"))
+    b.link(scale.outputs["Vector"], expr.input_socket(uv_vec, "Vector_001"))
+    expr.input_socket(uv_vec, "Vector_002").default_value = (0.5, 0.5, 0.0)
+    uv = b.node("GeometryNodeStoreNamedAttribute", depth=5, data_type="FLOAT2", domain="CORNER")
+    uv.inputs["Name"].default_value = UV_MAP
+    b.link(grid.outputs["Mesh"], uv.inputs["Geometry"])
+    b.link(uv_vec.outputs["Vector"], uv.inputs["Value"])
 
     clock = b.node("GeometryNodeInputSceneTime", depth=1)
     seconds = S(b, clock.outputs["Seconds"])
@@ -80,48 +92,72 @@ def _build(tree):
     b.link(gin.outputs["Wave Table"], count.inputs["Geometry"])
     waves_count = count.outputs["Point Count"]
     chop = inp("Choppiness")
-    acc = _wave_sum(b, gin, waves_count, x, y, t, chop, ACCUMULATED, depth=4)
-    offset = b.node("ShaderNodeCombineXYZ", depth=13)
-    for axis, name in (("X", "Dx"), ("Y", "Dy"), ("Z", "H")):
-        b.link(acc[name].socket, offset.inputs[axis])
-    J = waves.jacobian(acc["Jxx"], acc["Jyy"], acc["Jxy"])
-    foam = _remembered_foam(b, gin, inp, waves_count, x, y, t, chop, J)
+    threshold, softness = inp("Foam Threshold"), inp("Foam Softness")
 
-    # One capture evaluates the whole wave sum once (shared cos/sin terms) at the rest
-    # positions; everything downstream reads the captured values.
-    cap = b.node("GeometryNodeCaptureAttribute", depth=14, domain="POINT")
+    # The choppy sea sums six terms per wave; the paper's pure height field (choppiness 0)
+    # needs only H, and its Jacobian is 1 everywhere. A Switch on a single value evaluates
+    # only the branch it picks, so the default sea pays for one term per wave, not six.
+    acc = _wave_sum(b, gin, waves_count, x, y, t, chop, ACCUMULATED, depth=4)
+    J = waves.jacobian(acc["Jxx"], acc["Jyy"], acc["Jxy"])
+    choppy = _displace(b, uv.outputs["Geometry"], (acc["Dx"], acc["Dy"], acc["H"]), J,
+                       _remembered_foam(b, gin, inp, waves_count, x, y, t, chop, J), depth=14)
+    flat = _wave_sum(b, gin, waves_count, x, y, t, chop, ("H",), depth=30)
+    one = S(b, b.node("ShaderNodeValue", depth=30).outputs["Value"])
+    one.socket.node.outputs["Value"].default_value = 1.0
+    pure = _displace(b, uv.outputs["Geometry"], (None, None, flat["H"]), one,
+                     waves.foam_amount(one, threshold, softness), depth=40)
+    switch = b.node("GeometryNodeSwitch", depth=50, input_type="GEOMETRY")
+    b.link(greater(chop, 0.0).socket, switch.inputs["Switch"])
+    b.link(pure, switch.inputs["False"])
+    b.link(choppy, switch.inputs["True"])
+
+    smooth = b.node("GeometryNodeSetShadeSmooth", depth=51)
+    b.link(switch.outputs["Output"], smooth.inputs["Geometry"])
+    material = b.node("GeometryNodeSetMaterial", depth=52)
+    b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
+    b.link(gin.outputs["Material"], material.inputs["Material"])
+    # A bake stores the finished sea per frame (seawater.bake_sea); unbaked it passes through.
+    bake = b.node("GeometryNodeBake", depth=53)
+    bake.bake_items.new("GEOMETRY", "Geometry")
+    b.link(material.outputs["Geometry"], bake.inputs["Geometry"])
+    gout = b.node("NodeGroupOutput", depth=54)
+    b.link(bake.outputs["Geometry"], gout.inputs["Geometry"])
+    return tree
+
+
+def _displace(b, geometry, offset, J, foam, depth):
+    """Capture (Dx, Dy, H), the Jacobian and the foam once at the rest positions (one
+    evaluation of the wave sum, shared cos/sin terms), store what the shader reads and move
+    the grid. A None offset component is 0. Returns the geometry socket."""
+    S = expr.Sock
+    vec = b.node("ShaderNodeCombineXYZ", depth=depth - 1)
+    for axis, term in zip(("X", "Y", "Z"), offset):
+        if term is not None:
+            b.link(term.socket, vec.inputs[axis])
+    cap = b.node("GeometryNodeCaptureAttribute", depth=depth, domain="POINT")
     cap.capture_items.new("VECTOR", "Offset")
     cap.capture_items.new("FLOAT", "Jacobian")
     cap.capture_items.new("FLOAT", "Foam")
-    b.link(uv.outputs["Geometry"], cap.inputs["Geometry"])
-    b.link(offset.outputs["Vector"], cap.inputs["Offset"])
+    b.link(geometry, cap.inputs["Geometry"])
+    b.link(vec.outputs["Vector"], cap.inputs["Offset"])
     b.link(J.socket, cap.inputs["Jacobian"])
     b.link(foam.socket, cap.inputs["Foam"])
-    off = S(b, cap.outputs["Offset"], vector=True)
-    jac = S(b, cap.outputs["Jacobian"])
-    foam = S(b, cap.outputs["Foam"])
-    height = S(b, b.node("ShaderNodeSeparateXYZ", depth=15).outputs["Z"])
-    b.link(off.socket, height.socket.node.inputs["Vector"])
-
+    off = cap.outputs["Offset"]
+    height = b.node("ShaderNodeSeparateXYZ", depth=depth + 1)
+    b.link(off, height.inputs["Vector"])
     geo = cap.outputs["Geometry"]
-    for depth, (name, value) in enumerate(((ATTR_HEIGHT, height), (ATTR_JACOBIAN, jac), (ATTR_FOAM, foam))):
-        store = b.node("GeometryNodeStoreNamedAttribute", depth=16 + depth, data_type="FLOAT", domain="POINT")
+    values = ((ATTR_HEIGHT, height.outputs["Z"]), (ATTR_JACOBIAN, cap.outputs["Jacobian"]),
+              (ATTR_FOAM, cap.outputs["Foam"]))
+    for i, (name, value) in enumerate(values):
+        store = b.node("GeometryNodeStoreNamedAttribute", depth=depth + 2 + i, data_type="FLOAT", domain="POINT")
         store.inputs["Name"].default_value = name
         b.link(geo, store.inputs["Geometry"])
-        b.link(value.socket, store.inputs["Value"])
+        b.link(value, store.inputs["Value"])
         geo = store.outputs["Geometry"]
-    setpos = b.node("GeometryNodeSetPosition", depth=19)
+    setpos = b.node("GeometryNodeSetPosition", depth=depth + 5)
     b.link(geo, setpos.inputs["Geometry"])
-    b.link(off.socket, setpos.inputs["Offset"])
-    smooth = b.node("GeometryNodeSetShadeSmooth", depth=20)
-    b.link(setpos.outputs["Geometry"], smooth.inputs["Geometry"])
-    material = b.node("GeometryNodeSetMaterial", depth=21)
-    b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
-    b.link(gin.outputs["Material"], material.inputs["Material"])
-    smooth = material
-    gout = b.node("NodeGroupOutput", depth=22)
-    b.link(smooth.outputs["Geometry"], gout.inputs["Geometry"])
-    return tree
+    b.link(off, setpos.inputs["Offset"])
+    return setpos.outputs["Geometry"]
 
 
 def _wave_sum(b, gin, count, x, y, t, chop, names, depth):
@@ -144,9 +180,9 @@ def _wave_sum(b, gin, count, x, y, t, chop, names, depth):
         b.link(attr.outputs["Attribute"], sample.inputs["Value"])
         b.link(zin.outputs["Iteration"], sample.inputs["Index"])
         column[name] = S(b, sample.outputs["Value"])
-    terms = dict(zip(TERMS, waves.wave_terms(x, y, t, *(column[c] for c in WAVE_COLUMNS), chop)))
+    factors = dict(zip(TERMS, waves.wave_factors(x, y, t, *(column[c] for c in WAVE_COLUMNS), chop)))
     for name in names:
-        b.link((terms[name] + S(b, zin.outputs[name])).socket, zout.inputs[name])
+        b.link(waves.accumulate(S(b, zin.outputs[name]), factors[name]).socket, zout.inputs[name])
     return {name: S(b, zout.outputs[name]) for name in names}
 
 

@@ -15,32 +15,46 @@ arbitrary points, and a separable matrix form on grids, tested against both.
 """
 from __future__ import annotations
 
-from .expr import clamp, cos, exp, floor, greater, maximum, safe_div, sin, sqrt
+from .expr import clamp, cos, exp, floor, greater, maximum, muladd, safe_div, sin, sqrt
 
 FOAM_SPAN = 3.0  # fade times the foam history covers: older foam weighs under e^-3 (5%)
 
 
-def wave_terms(x, y, t, amp, kx, ky, omega, phase, chop):
-    """Contribution of one wave: (H, Dx, Dy, dH/dx, dH/dy, Jxx, Jyy, Jxy).
+def wave_factors(x, y, t, amp, kx, ky, omega, phase, chop):
+    """Contribution of one wave as (coefficient, cos or sin of theta) per term, in the order
+    (H, Dx, Dy, dH/dx, dH/dy, Jxx, Jyy, Jxy); each term is their product.
 
-    Jxx = dDx/dx, Jyy = dDy/dy, Jxy = dDx/dy = dDy/dx. Products of per-wave constants are
-    grouped first so that node evaluation computes them once, not per vertex.
+    Jxx = dDx/dx, Jyy = dDy/dy, Jxy = dDx/dy = dDy/dx. The coefficients are per-wave
+    constants (single values in nodes, computed once per wave, not per vertex), so a sum over
+    waves costs one multiply-add per term and vertex (:func:`accumulate`).
     """
     k = sqrt(kx * kx + ky * ky)
     ux = safe_div(kx, k)
     uy = safe_div(ky, k)
-    theta = kx * x + ky * y + (phase - omega * t)
+    theta = muladd(kx, x, muladd(ky, y, phase - omega * t))
     c = cos(theta)
     s = sin(theta)
-    h = amp * c
-    dx = (-chop * ux * amp) * s
-    dy = (-chop * uy * amp) * s
-    gx = (-kx * amp) * s
-    gy = (-ky * amp) * s
-    jxx = (-chop * ux * kx * amp) * c
-    jyy = (-chop * uy * ky * amp) * c
-    jxy = (-chop * ux * ky * amp) * c
-    return h, dx, dy, gx, gy, jxx, jyy, jxy
+    return (
+        (amp, c),
+        (-chop * ux * amp, s),
+        (-chop * uy * amp, s),
+        (-kx * amp, s),
+        (-ky * amp, s),
+        (-chop * ux * kx * amp, c),
+        (-chop * uy * ky * amp, c),
+        (-chop * ux * ky * amp, c),
+    )
+
+
+def wave_terms(x, y, t, amp, kx, ky, omega, phase, chop):
+    """Contribution of one wave: (H, Dx, Dy, dH/dx, dH/dy, Jxx, Jyy, Jxy) (see wave_factors)."""
+    return tuple(coef * trig for coef, trig in wave_factors(x, y, t, amp, kx, ky, omega, phase, chop))
+
+
+def accumulate(total, factor):
+    """total + coefficient * trig: one step of a sum over waves."""
+    coef, trig = factor
+    return muladd(coef, trig, total)
 
 
 def jacobian(jxx, jyy, jxy):

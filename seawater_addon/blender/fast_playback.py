@@ -109,19 +109,20 @@ def update(obj, scene):
     waves = W.as_stored(W.make_waves_cached(params))
     xs = W.grid_coordinates(params.size, n)
     t = W.sim_time(params, scene.frame_current / (scene.render.fps / scene.render.fps_base))
+    me = prev.data
     if params.choppiness > 0:
-        # (dx, dy, H) interleaved is the displacement vector: one matrix product, added in place.
+        # (dx, dy, H) interleaved is the displacement vector, added to the rest grid. The foam
+        # comes from a second, planar product: element-wise work on interleaved fields is slower
+        # than the product itself at 1M vertices.
         pos = W.evaluate_grid_interleaved(waves, xs, xs, t, params.choppiness, ("dx", "dy", "height"), np.float32)
         np.add(pos, _rest(params.size, n), out=pos)
-    else:  # the paper's pure height field: one field, a third of the work
+        foam = W.foam_grid(waves, xs, xs, t, params, np.float32)
+        me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", foam.astype(np.float32).ravel())
+    else:  # the paper's pure height field: one field, a sixth of the work
         pos = _rest(params.size, n).copy()
         pos[:, :, 2] = W.evaluate_grid_interleaved(waves, xs, xs, t, 0.0, ("height",), np.float32)[:, :, 0]
-    me = prev.data
     me.attributes["position"].data.foreach_set("vector", pos.ravel())
     me.attributes[node_groups.sea.ATTR_HEIGHT].data.foreach_set("value", np.ascontiguousarray(pos[:, :, 2]).ravel())
-    if params.choppiness > 0:
-        amount = W.foam_grid(waves, xs, xs, t, params, np.float32)
-        me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", amount.astype(np.float32).ravel())
     me.update()
 
 

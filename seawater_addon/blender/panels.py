@@ -5,7 +5,7 @@ from __future__ import annotations
 import bpy
 
 from ..core.params import SEA_SPECS
-from . import sea_object, shading
+from . import sea_bake, sea_object, shading
 
 
 class _SeaWaterPanel:
@@ -46,6 +46,13 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
         for spec in SEA_SPECS:
             layout.prop(s, spec.name)
         layout.operator("seawater.update_sea", icon="FILE_REFRESH")
+        obj = context.active_object
+        row = layout.row(align=True)
+        row.operator("seawater.bake_sea", icon="FILE_CACHE")
+        if sea_bake.is_baked(obj):
+            row.operator("seawater.free_bake", text="", icon="TRASH")
+            if sea_bake.is_stale(obj):
+                layout.label(text="Settings changed since the bake: bake again or free it", icon="ERROR")
 
 
 class SEAWATER_PT_normal_map(_SeaWaterPanel, bpy.types.Panel):

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import bpy
 
-from . import caustics_floor, fast_playback, migrate, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
+from . import caustics_floor, fast_playback, migrate, ops_bake, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
 
-MODULES = (props, ops_sea, ops_presets, ops_normal_map, ops_render, panels)
+MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, panels)
 # Work that only runs with the add-on: fast viewport playback and floor caustics per frame,
 # and rebuilding older node groups when a file loads.
 HANDLERS = (

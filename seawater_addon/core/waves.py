@@ -276,30 +276,81 @@ def _field_weights(waves: WaveSet, chop):
     }
 
 
-def evaluate_grid_interleaved(waves: WaveSet, xs, ys, t, chop=0.0, fields=FIELDS, dtype=np.float64):
-    """The fast path on a regular grid: every field from ONE matrix product.
+_X_BASIS: dict = {}
+
+
+def _x_basis(waves: WaveSet, xs, dtype):
+    """cos(kx x) and sin(kx x), (Nx, K), and whether the grid is symmetric about x = 0: they
+    do not change with time, so they are cached (one sea's grid at a time)."""
+    key = (waves.kx.tobytes(), xs.tobytes(), np.dtype(dtype).str)
+    if key not in _X_BASIS:
+        _X_BASIS.clear()
+        a = np.outer(xs, waves.kx)
+        _X_BASIS[key] = (np.cos(a).astype(dtype), np.sin(a).astype(dtype), _symmetric(xs))
+    return _X_BASIS[key]
+
+
+_Y_BASIS: dict = {}
+
+
+def _y_basis(waves: WaveSet, ys):
+    """cos and sin of ky y + phase, (Ny, K) float64, cached like _x_basis."""
+    key = (waves.ky.tobytes(), waves.phase.tobytes(), ys.tobytes())
+    if key not in _Y_BASIS:
+        _Y_BASIS.clear()
+        b0 = np.outer(ys, waves.ky) + waves.phase
+        _Y_BASIS[key] = (np.cos(b0), np.sin(b0))
+    return _Y_BASIS[key]
+
+
+def _symmetric(xs):
+    return len(xs) > 2 and np.allclose(xs, -xs[::-1], rtol=0.0, atol=1e-9 * max(1.0, abs(xs[0])))
+
+
+def evaluate_grid_interleaved(waves: WaveSet, xs, ys, t, chop=0.0, fields=FIELDS, dtype=np.float64,
+                              planar=False):
+    """The fast path on a regular grid: every field from matrix products.
 
     With a = kx x_i and b = ky y_j + phase - omega t,
         cos(a + b) = [cos a, sin a] . [cos b, -sin b]   and   sin(a + b) = [cos a, sin a] . [sin b, cos b],
-    so with M = [cos a | sin a] of shape (Nx, 2K), every field is M @ (2K, Ny) and all of them
-    are M @ (2K, Ny * F). The result has shape (Nx, Ny, F) in Blender's vertex order (index
+    so every field is [cos a | sin a] (Nx, 2K) @ (2K, Ny) and all F of them one product with
+    (2K, Ny * F). The result has shape (Nx, Ny, F) in Blender's vertex order (index
     = i_x * Ny + i_y); ``fields = ("dx", "dy", "height")`` gives displacement vectors directly.
+    ``planar=True`` gives (Nx, F, Ny) instead: each field's rows contiguous, for element-wise
+    work on the fields (foam).
+
+    On a grid symmetric about x = 0 (every sea grid), cos a is even and sin a odd in x, so
+    with E = cos a @ B_cos and O = sin a @ B_sin over the rows x >= 0 only, the field is
+    E + O there and E - O at -x: half the multiply-adds of the full product.
     """
     xs = np.asarray(xs, np.float64)
     ys = np.asarray(ys, np.float64)
-    a = np.outer(xs, waves.kx)
-    b = np.outer(ys, waves.ky) + (waves.phase - waves.omega * t)
-    M = np.concatenate([np.cos(a), np.sin(a)], axis=1).astype(dtype)  # (Nx, 2K)
-    cb, sb = np.cos(b), np.sin(b)  # (Ny, K)
+    # b = b0 - omega t with b0 = ky y + phase: the angle-addition formulas leave one cos and
+    # one sin per wave per frame instead of two per wave and row.
+    cb0, sb0 = _y_basis(waves, ys)
+    cw, sw = np.cos(waves.omega * t), np.sin(waves.omega * t)
+    cb, sb = cb0 * cw + sb0 * sw, sb0 * cw - cb0 * sw  # cos b, sin b: (Ny, K)
     w = _field_weights(waves, chop)
-    K, F = len(waves), len(fields)
-    B = np.empty((2 * K, len(ys), F), dtype)
+    K, F, N = len(waves), len(fields), len(xs)
+    B = np.empty((2 * K, F, len(ys)) if planar else (2 * K, len(ys), F), dtype)
     for c, name in enumerate(fields):
+        plane = B[:, c, :] if planar else B[:, :, c]
         if name in _COS_FIELDS:
-            B[:K, :, c], B[K:, :, c] = (cb * w[name]).T, (-sb * w[name]).T
+            plane[:K], plane[K:] = (cb * w[name]).T, (-sb * w[name]).T
         else:
-            B[:K, :, c], B[K:, :, c] = (sb * w[name]).T, (cb * w[name]).T
-    return (M @ B.reshape(2 * K, -1)).reshape(len(xs), len(ys), F)
+            plane[:K], plane[K:] = (sb * w[name]).T, (cb * w[name]).T
+    shape = (N, F, len(ys)) if planar else (N, len(ys), F)
+    B = B.reshape(2 * K, -1)
+    ca, sa, symmetric = _x_basis(waves, xs, dtype)
+    if not symmetric:
+        return (np.concatenate([ca, sa], axis=1) @ B).reshape(shape)
+    h = N - N // 2  # rows from the middle (x = 0 when N is odd) to +x
+    even = ca[N - h :] @ B[:K]
+    odd = sa[N - h :] @ B[K:]
+    out = np.empty((N, B.shape[1]), dtype)
+    np.add(even, odd, out=out[N - h :])
+    np.subtract(even[::-1], odd[::-1], out=out[:h])
+    return out.reshape(shape)
 
 
 def evaluate_grid(waves: WaveSet, xs, ys, t, chop=0.0, dtype=np.float64, fields=FIELDS):
@@ -331,19 +382,25 @@ def jacobian(f):
     return waves_formula.jacobian(f["jxx"], f["jyy"], f["jxy"])
 
 
+JACOBIAN_FIELDS = ("jxx", "jyy", "jxy")
+
+
 def foam_grid(waves: WaveSet, xs, ys, t, params, dtype=np.float64):
     """Foam on a regular grid at time t, remembering breaking crests for ``params.foam_fade`` s
     (the same formulas as the node tree: node_groups.waves.foam_*)."""
     wf = waves_formula
 
-    def amount(tk):
-        j = evaluate_grid_interleaved(waves, xs, ys, tk, params.choppiness, ("jxx", "jyy", "jxy"), dtype)
-        return wf.foam_amount(wf.jacobian(j[..., 0], j[..., 1], j[..., 2]), params.foam_threshold, params.foam_softness)
+    def amount(j):
+        return wf.foam_amount(wf.jacobian(*j), params.foam_threshold, params.foam_softness)
 
-    foam = amount(t)
+    def terms(tk):
+        j = evaluate_grid_interleaved(waves, xs, ys, tk, params.choppiness, JACOBIAN_FIELDS, dtype, planar=True)
+        return j[:, 0], j[:, 1], j[:, 2]
+
+    foam = amount(terms(t))
     for k in range(1, int(wf.foam_history_samples(params.foam_history, params.foam_fade)) + 1):
         tk = wf.foam_history_time(t, k, params.foam_history, params.foam_fade)
-        foam = wf.foam_remembered(foam, amount(tk), k, params.foam_history)
+        foam = wf.foam_remembered(foam, amount(terms(tk)), k, params.foam_history)
     return foam
 
 

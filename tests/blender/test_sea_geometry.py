@@ -23,9 +23,11 @@ def add(scene, **kw):
     return sea_object.create_sea(scene.collection, SeaParams(**kw))
 
 
-@pytest.mark.parametrize("waves, resolution", [(1, 64), (8, 256), (64, 1024)])
-def test_evaluated_positions_match_numpy(scene, waves, resolution):
-    params = SeaParams(waves=waves, resolution=resolution, size=200.0, choppiness=0.7, seed=waves)
+@pytest.mark.parametrize("waves, resolution, choppiness", [(1, 64, 0.7), (8, 256, 0.7), (64, 1024, 0.7),
+                                                           (16, 256, 0.0)])
+def test_evaluated_positions_match_numpy(scene, waves, resolution, choppiness):
+    """Choppiness 0 takes the group's pure-height branch (H only), choppy seas the full sum."""
+    params = SeaParams(waves=waves, resolution=resolution, size=200.0, choppiness=choppiness, seed=waves)
     obj = sea_object.create_sea(scene.collection, params)
     scene.frame_set(37)
     got = sea_object.evaluated_positions(obj)
@@ -101,7 +103,20 @@ def test_height_attribute_and_uvs_for_the_shader(scene):
     z = sea_object.evaluated_positions(obj)[:, 2]
     assert np.allclose(h, z, atol=1e-6)
     ev = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
-    assert node_groups.sea.UV_MAP in ev.data.uv_layers
+    me = ev.data
+    uv = np.empty(len(me.loops) * 2, np.float32)
+    me.uv_layers[node_groups.sea.UV_MAP].data.foreach_get("uv", uv)
+    corner_vertex = np.empty(len(me.loops), np.int32)
+    me.loops.foreach_get("vertex_index", corner_vertex)
+    # UV = rest position / size + 1/2: (0, 0) at the (-x, -y) corner, (1, 1) at the (+x, +y) one
+    xs = W.grid_coordinates(200.0, 16)
+    X, Y = np.meshgrid(xs, xs, indexing="ij")
+    rest = np.stack([X.ravel(), Y.ravel()], -1)[corner_vertex]
+    assert np.max(np.abs(uv.reshape(-1, 2) - (rest / 200.0 + 0.5))) < 1e-6
+    assert uv.min() == 0.0 and uv.max() == 1.0
+    # the pure height field folds nowhere: Jacobian 1, and no foam at the default threshold
+    assert np.all(sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_JACOBIAN) == 1.0)
+    assert np.all(sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM) == 0.0)
 
 
 def test_editing_a_setting_updates_the_sea_in_place(scene):

@@ -104,15 +104,22 @@ def test_directions_follow_the_wind():
     assert 14.0 < spread < 26.0
 
 
-def test_grid_fast_path_equals_direct_path():
+@pytest.mark.parametrize("nx, x_shift", [(33, 0.0), (32, 0.0), (33, 7.0)])
+def test_grid_fast_path_equals_direct_path(nx, x_shift):
+    """Odd and even grids symmetric about x = 0 (the half-size products) and a shifted one."""
     ws = W.make_waves(SeaParams(waves=24, seed=3))
-    xs = W.grid_coordinates(100.0, 33)
-    ys = W.grid_coordinates(100.0, 33) + 7.0
-    grid = W.evaluate_grid(ws, xs, ys, 4.2, chop=0.7)
+    xs = W.grid_coordinates(100.0, nx) + x_shift
+    ys = W.grid_coordinates(100.0, 29) + 7.0
     X, Y = np.meshgrid(xs, ys, indexing="ij")
     direct = W.evaluate_points(ws, X, Y, 4.2, chop=0.7)
-    for f in W.FIELDS:
-        assert np.max(np.abs(grid[f].ravel() - direct[f])) < 1e-10, f
+    for t in (4.2, 4.2):  # the second call reads the cached x basis
+        grid = W.evaluate_grid(ws, xs, ys, t, chop=0.7)
+        for f in W.FIELDS:
+            assert np.max(np.abs(grid[f].ravel() - direct[f])) < 1e-10, f
+    planar = W.evaluate_grid_interleaved(ws, xs, ys, 4.2, 0.7, ("height", "jxy"), planar=True)
+    assert np.max(np.abs(planar[:, 1].ravel() - direct["jxy"])) < 1e-10
+    f32 = W.evaluate_grid(ws, xs, ys, 4.2, chop=0.7, dtype=np.float32)
+    assert np.max(np.abs(f32["height"].ravel() - direct["height"])) < 1e-5  # metres, float32
 
 
 def test_tiled_sea_matches_across_opposite_edges():

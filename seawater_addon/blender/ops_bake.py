@@ -1,0 +1,84 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Bake a sea for playback, and free the bake."""
+from __future__ import annotations
+
+import os
+import shutil
+
+import bpy
+
+from ..core import bake_plan
+from ..core.params import ParameterError
+from . import sea_bake, sea_object
+
+
+def _run_bake_operator(op, obj):
+    """Blender's own bake operators are the only API for bakes; they need the object in context."""
+    bake = sea_bake.bake_of(obj)
+    with bpy.context.temp_override(object=obj, active_object=obj, selected_objects=[obj]):
+        return op(session_uid=obj.session_uid, modifier_name=sea_object.MODIFIER, bake_id=bake.bake_id)
+
+
+# Blender's own bake operators are not undoable either: the baked frames live outside undo.
+class SEAWATER_OT_bake_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
+    """Bake the active sea over the scene's frame range: playback reads the stored surface"""
+
+    bl_idname = "seawater.bake_sea"
+    bl_label = "Bake Sea"
+    bl_options = {"REGISTER"}
+
+    target: bpy.props.EnumProperty(
+        name="Target",
+        items=[
+            ("PACKED", "Packed", "Keep the bake in the .blend (small seas; plays without the add-on)"),
+            ("DISK", "Disk", "Write the bake to a folder (large seas)"),
+        ],
+        default="PACKED",
+    )
+    directory: bpy.props.StringProperty(
+        name="Directory", subtype="DIR_PATH", description="Folder for a disk bake (default: beside the .blend)"
+    )
+
+    def execute(self, context):
+        obj, scene = context.active_object, context.scene
+        first, last = scene.frame_start, scene.frame_end
+        directory = bpy.path.abspath(self.directory) if self.directory else ""
+        try:
+            params = sea_object.params_of(obj)
+            free = None
+            if self.target == "DISK":
+                if not directory and not bpy.data.filepath:
+                    raise ParameterError("directory: expected a folder for the bake, or save the .blend first")
+                where = directory or os.path.dirname(bpy.data.filepath)
+                os.makedirs(where, exist_ok=True)
+                free = shutil.disk_usage(where).free
+            need = bake_plan.check_bake(params.resolution, first, last, self.target, free)
+        except (ParameterError, OSError) as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        if obj.seawater.playback == "NUMPY":  # the bake plays faster than the numpy preview
+            obj.seawater.playback = "NODES"
+        sea_bake.configure(obj, first, last, self.target, directory)
+        if _run_bake_operator(bpy.ops.object.geometry_node_bake_single, obj) != {"FINISHED"}:
+            self.report({"ERROR"}, "Blender's bake did not finish (see the console)")
+            return {"CANCELLED"}
+        sea_bake.remember(obj, first, last, self.target)
+        self.report({"INFO"}, f"Baked frames {first}-{last} (up to {need / 2**20:.1f} MiB)")
+        return {"FINISHED"}
+
+
+class SEAWATER_OT_free_bake(sea_object.ActiveSeaPoll, bpy.types.Operator):
+    """Delete the active sea's bake: the waves are evaluated live again"""
+
+    bl_idname = "seawater.free_bake"
+    bl_label = "Free Bake"
+    bl_options = {"REGISTER"}
+
+    def execute(self, context):
+        obj = context.active_object
+        _run_bake_operator(bpy.ops.object.geometry_node_bake_delete_single, obj)
+        sea_bake.forget(obj)
+        return {"FINISHED"}
+
+
+classes = (SEAWATER_OT_bake_sea, SEAWATER_OT_free_bake)

@@ -1,0 +1,81 @@
+"""Baking a sea: the baked surface is the live one, it plays from a saved file, and a
+bake that cannot be kept is refused before anything is written."""
+import bpy
+import numpy as np
+import pytest
+
+from seawater_addon.blender import sea_bake, sea_object
+from seawater_addon.core import bake_plan
+from seawater_addon.core.params import ParameterError, SeaParams
+
+
+@pytest.fixture
+def sea(scene):
+    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=24, waves=8, choppiness=0.6, seed=4))
+    bpy.context.view_layer.objects.active = obj
+    scene.frame_start, scene.frame_end = 1, 6
+    yield obj
+    if sea_bake.is_baked(obj):
+        bpy.ops.seawater.free_bake()
+    scene.frame_start, scene.frame_end = 1, 250
+
+
+def _live(scene, obj, frames):
+    out = {}
+    for f in frames:
+        scene.frame_set(f)
+        out[f] = sea_object.evaluated_positions(obj).copy()
+    return out
+
+
+def test_the_baked_sea_is_the_live_sea_and_ignores_later_edits(scene, sea):
+    live = _live(scene, sea, (2, 5))
+    assert np.abs(live[2] - live[5]).max() > 0.01  # the frames differ: a real animation
+    assert bpy.ops.seawater.bake_sea() == {"FINISHED"}
+    assert sea_bake.is_baked(sea) and not sea_bake.is_stale(sea)
+    baked = _live(scene, sea, (2, 5))
+    for f in (2, 5):
+        assert np.array_equal(baked[f], live[f])
+    sea.seawater.wind_speed = 15.0  # the bake keeps playing what was baked, and says it is stale
+    assert sea_bake.is_stale(sea)
+    assert np.array_equal(_live(scene, sea, (5,))[5], live[5])
+    assert bpy.ops.seawater.free_bake() == {"FINISHED"}
+    assert not sea_bake.is_baked(sea)
+    assert np.abs(_live(scene, sea, (5,))[5] - live[5]).max() > 0.01  # live again, with the new wind
+
+
+def test_a_packed_bake_plays_from_the_saved_file(scene, sea, tmp_path):
+    assert bpy.ops.seawater.bake_sea() == {"FINISHED"}
+    scene.frame_set(4)
+    want = sea_object.evaluated_positions(sea).copy()
+    path = tmp_path / "baked.blend"
+    bpy.ops.wm.save_as_mainfile(filepath=str(path), copy=True)
+    size = path.stat().st_size
+    assert size < bake_plan.bake_bytes(24, 6) + 2 * 2**20  # the estimate bounds the bake (+ the file)
+    bpy.ops.seawater.free_bake()
+    # the file's copy of the sea, appended: its bake comes with it, packed in the modifier
+    with bpy.data.libraries.load(str(path)) as (src, dst):
+        dst.objects = [sea.name]
+    copy = dst.objects[0]
+    scene.collection.objects.link(copy)
+    sea.hide_viewport = True
+    scene.frame_set(4)
+    assert np.array_equal(sea_object.evaluated_positions(copy), want)
+    copy.seawater.wind_speed = 15.0  # still the baked frames: not the live sea
+    assert np.array_equal(sea_object.evaluated_positions(copy), want)
+
+
+def test_bakes_that_cannot_be_kept_are_refused(scene, sea):
+    scene.frame_end = 200_000  # 24^2 vertices x 200k frames: ~2.6 GiB
+    with pytest.raises(RuntimeError, match="target: expected a packed bake under 2.0 GiB"):
+        bpy.ops.seawater.bake_sea()
+    assert not sea_bake.is_baked(sea)
+    with pytest.raises(ParameterError, match="directory: expected .* free"):
+        bake_plan.check_bake(1024, 1, 250, "DISK", free_bytes=2**20)
+    with pytest.raises(ParameterError, match="frame range: expected first <= last"):
+        bake_plan.check_bake(64, 10, 5, "PACKED")
+
+
+def test_the_estimate_is_a_bound_on_a_measured_bake():
+    # 1025^2 vertices, 12 frames, choppy: 248 MB measured in a packed .blend (docs/benchmarks.md)
+    assert 248e6 <= bake_plan.bake_bytes(1025, 12) <= 2 * 248e6
