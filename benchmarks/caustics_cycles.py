@@ -17,6 +17,7 @@ from pathlib import Path
 
 import bpy
 import numpy as np
+from mathutils import Vector
 
 from seawater_addon.blender import images, sea_object, session
 from seawater_addon.core import caustics as C
@@ -29,6 +30,7 @@ TILE = 8.0  # metres: the sea patch; the camera sees its middle VIEW x VIEW
 VIEW = 4.0
 DEPTH = 2.5
 SUN = np.array([0.25, 0.1, 1.0])
+IOR = 1.333
 PARAMS = SeaParams(size=TILE, resolution=321, waves=12, tile=True, max_wavelength=TILE, min_wavelength=0.6,
                    wind_speed=6.0, seed=11)
 
@@ -44,9 +46,9 @@ def _material(name, build):
 
 
 def _glass(nt):
-    g = nt.nodes.new("ShaderNodeBsdfGlass")
+    g = nt.nodes.new("ShaderNodeBsdfGlass")  # Fresnel-weighted, like ours (MNEE takes its refraction)
     g.inputs["Roughness"].default_value = 0.0
-    g.inputs["IOR"].default_value = 1.333
+    g.inputs["IOR"].default_value = IOR
     g.inputs["Color"].default_value = (1, 1, 1, 1)
     return g
 
@@ -65,8 +67,10 @@ def scene_setup(pixels, samples):
     cy = scene.cycles
     cy.device, cy.samples, cy.seed = "CPU", samples, 0
     cy.use_adaptive_sampling = cy.use_denoising = False
-    cy.max_bounces, cy.diffuse_bounces, cy.glossy_bounces, cy.transmission_bounces = 0, 0, 0, 0
-    cy.caustics_reflective = cy.caustics_refractive = False  # only MNEE carries caustics
+    # MNEE needs room for its path (a diffuse bounce beyond the floor, the refraction) and
+    # refractive caustics left unfiltered, else the caster's refraction closure is dropped.
+    cy.max_bounces, cy.diffuse_bounces, cy.glossy_bounces, cy.transmission_bounces = 4, 2, 0, 2
+    cy.caustics_reflective, cy.caustics_refractive = False, True
     scene.render.resolution_x = scene.render.resolution_y = pixels
     scene.render.resolution_percentage = 100
     scene.render.film_transparent = False
@@ -77,7 +81,7 @@ def scene_setup(pixels, samples):
     scene.world = world
 
     sea = sea_object.create_sea(scene.collection, PARAMS, material=_material("glass", _glass))
-    sea.is_caustics_caster = True
+    sea.cycles.is_caustics_caster = True
     sea.visible_shadow = True
     floor_me = bpy.data.meshes.new("floor")
     s = TILE
@@ -85,16 +89,17 @@ def scene_setup(pixels, samples):
     floor = bpy.data.objects.new("floor", floor_me)
     floor.location.z = -DEPTH
     floor.data.materials.append(_material("white", _white))
-    floor.is_caustics_receiver = True
+    floor.cycles.is_caustics_receiver = True
     scene.collection.objects.link(floor)
 
     L = SUN / np.linalg.norm(SUN)
-    light = bpy.data.lights.new("sun as a far point", "POINT")
-    light.shadow_soft_size = 1.0  # 1 m at 2 km: a sun of 0.06 degrees
-    light.energy = 4 * math.pi * 2000.0**2  # irradiance ~1 W/m^2 at 2 km
+    light = bpy.data.lights.new("sun", "SUN")
+    light.angle = math.radians(0.53)
+    light.energy = 1.0
     light.cycles.is_caustics_light = True
     lo = bpy.data.objects.new("light", light)
-    lo.location = tuple(2000.0 * L)
+    lo.rotation_euler = Vector(L).to_track_quat("Z", "Y").to_euler()  # the lamp shines along -Z
+    lo.visible_transmission = False  # no path-traced caustics: the floor's light is MNEE's alone
     scene.collection.objects.link(lo)
 
     cam = bpy.data.cameras.new("cam")
@@ -119,7 +124,7 @@ def ours(pixels):
     """Our floor intensity over the camera's view, resampled to its pixels."""
     ws = W.as_stored(W.make_waves(PARAMS))
     size = 1024
-    img = C.caustics(ws, TILE, W.sim_time(PARAMS, 1 / 24), SUN, DEPTH, size=size, chop=PARAMS.choppiness)
+    img = C.caustics(ws, TILE, W.sim_time(PARAMS, 1 / 24), SUN, DEPTH, size=size, chop=PARAMS.choppiness, ior=IOR)
     n = int(round(size * VIEW / TILE))
     lo = (size - n) // 2
     crop = img[lo : lo + n, lo : lo + n]
@@ -131,29 +136,54 @@ def blocks(a, b):
     return a.reshape(a.shape[0] // b, b, a.shape[1] // b, b).mean(axis=(1, 3))
 
 
-def run(quick=False, out="out/bench"):
-    pixels, samples = (32, 256) if quick else (64, 1024)
+def compare(pixels=32, samples=256):
+    """Cycles' MNEE floor and ours over the same view; returns the measured differences.
+
+    Cycles does not scale radiance by n^2 when it refracts into the water (a renderer's usual
+    convention: with the camera in air the 1/n^2 on the way out cancels it), so under water its
+    floor reads 1/n^2 of the physical irradiance; ``cycles`` below is rescaled by n^2.
+    """
     scene, sea = scene_setup(pixels, samples)
     tmp = Path(tempfile.mkdtemp())
-    import time
-    t0 = time.perf_counter()
     with_sea = render(scene, tmp / "sea.exr")
-    t1 = time.perf_counter()
     sea.hide_render = True
     bare = render(scene, tmp / "bare.exr")
-    cycles = with_sea / bare.mean()
+    bpy.ops.wm.read_homefile(use_empty=True)
+    cycles = with_sea / bare.mean() * IOR**2
     our = ours(pixels)
-    res = {}
-    for b in (1, 4, 8):
+    out = {"pixels": pixels, "samples": samples, "depth_m": DEPTH, "view_m": VIEW,
+           "mean_cycles": float(cycles.mean()), "mean_ours": float(our.mean()),
+           "contrast_ours": float(our.std() / our.mean()), "contrast_cycles": float(cycles.std() / cycles.mean())}
+    for b in (1, 4):
         c, o = blocks(cycles, b), blocks(our, b)
-        res[b] = {"mean_cycles": float(c.mean()), "mean_ours": float(o.mean()),
-                  "corr": float(np.corrcoef(c.ravel(), o.ravel())[0, 1]),
-                  "rms": float(np.sqrt(np.mean((c - o) ** 2))), "std_ours": float(o.std())}
-        print(b, res[b])
-    print("render s", t1 - t0)
-    np.save(tmp / "c.npy", cycles); np.save(tmp / "o.npy", our)
-    print(tmp)
-    return res
+        out[f"corr_{b}"] = float(np.corrcoef(c.ravel(), o.ravel())[0, 1])
+        out[f"rms_{b}"] = float(np.sqrt(np.mean((c - o) ** 2)))
+    out["mean_ratio"] = out["mean_cycles"] / out["mean_ours"]
+    return out, cycles, our
+
+
+def markdown(r):
+    return "\n".join([
+        "## Caustics against Cycles (MNEE)", "",
+        f"A {VIEW:g} m square of floor {r['depth_m']:g} m under a tiled 12-wave sea, sun at "
+        f"{math.degrees(math.acos(SUN[2] / np.linalg.norm(SUN))):.0f} degrees from the zenith (0.53 degrees wide), seen "
+        f"from under the water: Cycles' Manifold Next Event Estimation through the sea's own mesh (Glass, IOR 1.333) "
+        f"at {r['pixels']}^2 pixels and {r['samples']} samples, against our caustics image resampled to the same pixels. "
+        "Intensities are relative to the sun's irradiance on a horizontal plane; Cycles' is multiplied by n^2 "
+        "(it does not raise radiance by n^2 on entering the water, which cancels for a camera in air).", "",
+        "| mean (Cycles) | mean (ours) | ratio | correlation per pixel | per 4x4 block | RMS difference per pixel "
+        "| contrast (std/mean) Cycles / ours |",
+        "|---|---|---|---|---|---|---|",
+        f"| {r['mean_cycles']:.3f} | {r['mean_ours']:.3f} | {r['mean_ratio']:.3f} | {r['corr_1']:.3f} | "
+        f"{r['corr_4']:.3f} | {r['rms_1']:.3f} | {r['contrast_cycles']:.3f} / {r['contrast_ours']:.3f} |", ""])
+
+
+def run(quick=False, out="out/bench"):
+    r, _, _ = compare(*((32, 256) if quick else (64, 1024)))
+    print(markdown(r))
+    r["machine"] = machine()
+    write_json(f"{out}/caustics_cycles.json", r)
+    return r
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import effects, normal_maps, sea_eval, shader_cost
+from . import caustics_cycles, effects, normal_maps, sea_eval, shader_cost
 from .common import machine, write_json
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -54,6 +54,8 @@ def markdown(data):
                    f"{r['sea_ms']:.0f} | {r['principled_ms']:.0f} | {r['ratio']:.2f}x |")
     if "effects" in data:
         out += ["", effects.markdown(data["effects"]).rstrip("\n")]
+    if "caustics_cycles" in data:
+        out += ["", caustics_cycles.markdown(data["caustics_cycles"]).rstrip("\n")]
     return "\n".join(out) + "\n"
 
 
@@ -70,6 +72,7 @@ def main():
     data["normal_maps"] = normal_maps.run(a.quick)
     data["shader_cost"] = shader_cost.run(ROOT, a.quick)
     data["effects"] = effects.run(a.quick)
+    data["caustics_cycles"] = caustics_cycles.run(a.quick, a.out)
     data["machine"] = machine()
     js = write_json(out / "results.json", data)
     png = out / "figure9.png"
