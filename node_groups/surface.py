@@ -26,10 +26,11 @@ from .expr import Sock, dot, equal, maximum, normalize, scale, splat, vexp, vmix
 from .groups import add_interface, get_or_create_tree
 
 NAME = "SeaWater Surface"
-VERSION = 5  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 6  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+# 6: a FOAM debug channel (the foam coverage the shader mixes in)
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
-DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9}
+DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
 VECTOR_CHANNELS = ("R", "T", "N", "V")
 
 INPUTS = (
@@ -50,7 +51,7 @@ INPUTS = (
     ("Foam", "FLOAT", 1.0, 0.0, 1.0),
     ("Foam Amount", "FLOAT", 0.0, 0.0, 1.0),
     ("Foam Color", "COLOR", (0.9, 0.92, 0.92, 1.0)),
-    ("Debug", "INT", 0, 0, 9),
+    ("Debug", "INT", 0, 0, 10),
 )
 # Terms also available as plain values, for AOV passes (compiled only where something uses them).
 PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
@@ -161,7 +162,8 @@ def _build(tree):
     # Debug channels as emission.
     dbg = inp("Debug")
     half = (0.5, 0.5, 0.5)
-    channels = {"F": F, "D": D, "G": G, "SPECULAR": spec, "FRESNEL_VIEW": F_view, "R": R, "T": T, "N": N, "V": V}
+    channels = {"F": F, "D": D, "G": G, "SPECULAR": spec, "FRESNEL_VIEW": F_view, "R": R, "T": T, "N": N, "V": V,
+                "FOAM": foam_fac}
     value = splat(0.0)
     for name, term in channels.items():
         v = scale(term, 0.5) + half if name in VECTOR_CHANNELS else splat(term)

@@ -116,6 +116,40 @@ def _link(nt, a, b):
     nt.links.new(a, b)
 
 
+FOAM_TEXTURE = "SeaWater Foam Texture"
+FOAM_TEXTURE_SIZE = 1.5  # metres: the bubble patches' size
+FOAM_TEXTURE_CONTRAST = 0.7  # 0: flat foam; 1: the thinnest patches vanish
+
+
+def _foam_texture(nt, amount, sea_size):
+    """The foam coverage broken into patches: amount x (1 - contrast (1 - noise)), the noise in
+    UV space (it rides on the displaced surface, like the foam) at FOAM_TEXTURE_SIZE metres."""
+    uv = nt.nodes.new("ShaderNodeUVMap")
+    uv.uv_map = node_groups.sea.UV_MAP
+    uv.location = (-700, -450)
+    noise = nt.nodes.new("ShaderNodeTexNoise")
+    noise.name = noise.label = FOAM_TEXTURE
+    noise.location = (-500, -450)
+    noise.inputs["Scale"].default_value = sea_size / FOAM_TEXTURE_SIZE
+    noise.inputs["Detail"].default_value = 6.0
+    noise.inputs["Roughness"].default_value = 0.6
+    _link(nt, uv.outputs["UV"], noise.inputs["Vector"])
+    patches = nt.nodes.new("ShaderNodeMapRange")  # noise 0.3..0.7 -> 1 - contrast .. 1
+    patches.location = (-300, -450)
+    patches.clamp = True
+    patches.inputs["From Min"].default_value = 0.3
+    patches.inputs["From Max"].default_value = 0.7
+    patches.inputs["To Min"].default_value = 1.0 - FOAM_TEXTURE_CONTRAST
+    patches.inputs["To Max"].default_value = 1.0
+    _link(nt, noise.outputs["Fac"], patches.inputs["Value"])
+    textured = nt.nodes.new("ShaderNodeMath")
+    textured.operation = "MULTIPLY"
+    textured.location = (-100, -350)
+    _link(nt, amount, input_socket(textured, "Value"))
+    _link(nt, patches.outputs["Result"], input_socket(textured, "Value_001"))
+    return textured.outputs["Value"]
+
+
 def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=None, name=MATERIAL, scene=None):
     """A new sea material; ``sun`` (a sun light object) drives the highlight when given."""
     sea = sea or SeaParams()
@@ -144,8 +178,8 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
 
     foam = nt.nodes.new("ShaderNodeAttribute")
     foam.attribute_name = node_groups.sea.ATTR_FOAM
-    foam.location = (0, -300)
-    _link(nt, foam.outputs["Fac"], group.inputs["Foam Amount"])
+    foam.location = (-200, -300)
+    _link(nt, _foam_texture(nt, foam.outputs["Fac"], sea.size), group.inputs["Foam Amount"])
 
     # Detail normals: two layers of the tileable map scrolled along the wind at the phase
     # speed of the map's longest wave, at two scales, averaged before decoding.
