@@ -3,7 +3,7 @@
 
 The object's own mesh is the wave table: one vertex per wave, with float attributes
 ``amplitude``, ``kx``, ``ky``, ``omega`` and ``phase``. The group builds the grid, sums
-:func:`node_groups.waves.wave_terms` over the table in a repeat zone and displaces the
+:func:`node_groups.waves.wave_factors` over the table in a repeat zone and displaces the
 grid by (Dx, Dy, H), animated by the Scene Time node, so the saved file plays and renders
 with Blender alone. Needs bpy (only when called).
 """
@@ -18,7 +18,7 @@ VERSION = 3  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Jxx", "Jyy", "Jxy")
-TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_terms
+TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
 
 # Attributes the shader reads.
 ATTR_HEIGHT = "seawater_height"
@@ -129,7 +129,6 @@ def _displace(b, geometry, offset, J, foam, depth):
     """Capture (Dx, Dy, H), the Jacobian and the foam once at the rest positions (one
     evaluation of the wave sum, shared cos/sin terms), store what the shader reads and move
     the grid. A None offset component is 0. Returns the geometry socket."""
-    S = expr.Sock
     vec = b.node("ShaderNodeCombineXYZ", depth=depth - 1)
     for axis, term in zip(("X", "Y", "Z"), offset):
         if term is not None:

@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Bake a sea for playback, and free the bake."""
-from __future__ import annotations
 
 import os
 import shutil
