@@ -22,15 +22,19 @@ def markdown(data):
            f"Produced by `make bench` on {data['date']}: {m['cores']} cores ({m['cpu']}), Blender {m['blender']} "
            f"(bpy module), numpy {m['numpy']}. Medians of several runs; every ratio compares numbers measured in "
            "the same run.", "", "## Sea evaluation per frame (ms)", "",
-           "Choppiness 0.5 with foam; the bake column is the Geometry Nodes bake of the same sea "
-           "(`seawater.bake_sea`), played back (measured at the largest wave count).", "",
-           "| vertices | waves | Geometry Nodes | numpy playback | Geometry Nodes baked | + normals if drawn "
-           "| Ocean modifier | Ocean / nodes | Ocean / numpy |",
-           "|---|---|---|---|---|---|---|---|---|"]
+           "Choppiness 0.5. The Geometry Nodes sea always computes foam; the numpy preview only when its "
+           "material shows foam; the Ocean modifier only with its foam layer on (off by default). *Baked* is the "
+           "Geometry Nodes bake of the same sea (`seawater.bake_sea`), played back (measured at the largest wave "
+           "count).", "",
+           "| vertices | waves | Geometry Nodes | numpy | numpy with foam | baked | + normals if drawn "
+           "| Ocean | Ocean with foam | Ocean / numpy | with foam: Ocean / numpy | Ocean with foam / nodes |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in data["sea_eval"]:
-        baked = "" if r.get("baked_ms", float("nan")) != r.get("baked_ms") else f"{r['baked_ms']:.2f}"
-        out.append(f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} | {baked} | "
-                   f"{r['normals_ms']:.1f} | {r['ocean_ms']:.1f} | {r['nodes_vs_ocean']:.2f}x | {r['numpy_vs_ocean']:.2f}x |")
+        baked = "" if r["baked_ms"] != r["baked_ms"] else f"{r['baked_ms']:.2f}"
+        out.append(f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} | "
+                   f"{r['numpy_foam_ms']:.1f} | {baked} | {r['normals_ms']:.1f} | {r['ocean_ms']:.1f} | "
+                   f"{r['ocean_foam_ms']:.1f} | {r['numpy_vs_ocean']:.2f}x | {r['numpy_foam_vs_ocean_foam']:.2f}x | "
+                   f"{r['nodes_vs_ocean']:.2f}x |")
     out += ["", "The paper's pure height field (choppiness 0: no horizontal offset, no Jacobian):", "",
             "| vertices | waves | Geometry Nodes (ms) | numpy playback (ms) |", "|---|---|---|---|"]
     out += [f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} |"

@@ -9,7 +9,7 @@ import argparse
 
 import bpy
 
-from seawater_addon.blender import fast_playback, sea_object, session
+from seawater_addon.blender import fast_playback, sea_object, session, shading
 from seawater_addon.core.params import SeaParams
 
 from .common import machine, median_ms, write_json
@@ -28,11 +28,12 @@ def frame_cost(scene, repeats=5):
     return median_ms(lambda: scene.frame_set(next(it)), repeats=repeats)
 
 
-def ours(scene, resolution, waves, playback="NODES", choppiness=0.5):
-    """Frame cost of our sea with its Geometry Nodes or its numpy playback."""
+def ours(scene, resolution, waves, playback="NODES", choppiness=0.5, foam=False):
+    """Frame cost of our sea with its Geometry Nodes or its numpy playback. The nodes always
+    compute foam; the numpy preview only for a material that shows it (``foam``)."""
     _clear()
-    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=resolution, waves=waves, size=200.0,
-                                                            choppiness=choppiness))
+    params = SeaParams(resolution=resolution, waves=waves, size=200.0, choppiness=choppiness)
+    obj = sea_object.create_sea(scene.collection, params, material=shading.sea_material(params) if foam else None)
     obj.seawater.playback = playback
     ms = frame_cost(scene)
     shown = fast_playback.preview_of(obj) if playback == "NUMPY" else obj
@@ -63,8 +64,9 @@ def baked(scene, resolution, waves, choppiness=0.5):
     return ms
 
 
-def ocean(scene, resolution):
-    """Blender's Ocean modifier, its time animated by keyframes (as an artist would)."""
+def ocean(scene, resolution, foam=False):
+    """Blender's Ocean modifier, its time animated by keyframes (as an artist would); ``foam``
+    adds its foam layer (off by default in Blender)."""
     _clear()
     me = bpy.data.meshes.new("ocean")
     obj = bpy.data.objects.new("ocean", me)
@@ -72,6 +74,9 @@ def ocean(scene, resolution):
     mod = obj.modifiers.new("Ocean", "OCEAN")
     mod.resolution = mod.viewport_resolution = resolution  # headless depsgraphs use the viewport one
     mod.geometry_mode = "GENERATE"
+    mod.use_foam = foam
+    if foam:
+        mod.foam_layer_name = "foam"
     mod.time = 1.0
     mod.keyframe_insert("time", frame=1)
     mod.time = 10.0
@@ -93,19 +98,22 @@ def run(quick=False):
     rows = []
     for n in sizes:
         o_ms, o_n = ocean(scene, OCEAN_RES[n])
+        of_ms, _ = ocean(scene, OCEAN_RES[n], foam=True)
         for k in ks:
             g_ms, g_n, _ = ours(scene, n, k, "NODES")
             f_ms, f_n, normals_ms = ours(scene, n, k, "NUMPY")
+            ff_ms, _, _ = ours(scene, n, k, "NUMPY", foam=True)
             assert g_n == f_n == o_n, (g_n, f_n, o_n)
             b_ms = baked(scene, n, k) if k == ks[-1] else float("nan")
             row = {"grid": n, "vertices": g_n, "waves": k, "nodes_ms": g_ms, "numpy_ms": f_ms,
-                   "normals_ms": normals_ms, "ocean_ms": o_ms, "baked_ms": b_ms,
-                   "nodes_vs_ocean": o_ms / g_ms, "numpy_vs_ocean": o_ms / f_ms}
+                   "numpy_foam_ms": ff_ms, "normals_ms": normals_ms, "ocean_ms": o_ms, "ocean_foam_ms": of_ms,
+                   "baked_ms": b_ms, "nodes_vs_ocean": of_ms / g_ms, "numpy_vs_ocean": o_ms / f_ms,
+                   "numpy_foam_vs_ocean_foam": of_ms / ff_ms}
             rows.append(row)
-            print(f"{g_n:8d} vertices K={k:3d}: nodes {g_ms:7.1f} ms | numpy playback {f_ms:6.1f} ms "
-                  f"| baked {b_ms:6.2f} ms "
-                  f"(+{normals_ms:5.1f} ms if normals are drawn) | Ocean modifier {o_ms:7.1f} ms | "
-                  f"Ocean/nodes {o_ms / g_ms:5.2f}x, Ocean/numpy {o_ms / f_ms:6.2f}x")
+            print(f"{g_n:8d} vertices K={k:3d}: nodes {g_ms:7.1f} ms | numpy {f_ms:6.1f} ms, with foam "
+                  f"{ff_ms:6.1f} ms | baked {b_ms:6.2f} ms (+{normals_ms:5.1f} ms if normals are drawn) | "
+                  f"Ocean {o_ms:7.1f} ms, with foam {of_ms:7.1f} ms | Ocean/numpy {o_ms / f_ms:6.2f}x, "
+                  f"with foam {of_ms / ff_ms:6.2f}x")
     # The paper's pure height field (choppiness 0) needs one field instead of six.
     pure = []
     for n in sizes:

@@ -16,7 +16,7 @@ from bpy.app.handlers import persistent
 
 from ..core import waves as W
 from ..nodes import node_groups
-from . import sea_object
+from . import sea_object, shading
 
 PREVIEW_SUFFIX = " Preview"
 
@@ -96,6 +96,13 @@ def _rest(size, n):
     return _REST[key]
 
 
+def shows_foam(obj) -> bool:
+    """Whether the sea's material mixes foam in: without it the preview skips the foam, which
+    costs more than the positions (three Jacobian fields and the foam formula)."""
+    node = shading.surface_node(obj.active_material)
+    return node is not None and node.inputs["Foam"].default_value > 0.0
+
+
 def update(obj, scene):
     """Write the sea at the scene's current time into the preview mesh."""
     prev = preview_of(obj)
@@ -116,8 +123,9 @@ def update(obj, scene):
         # than the product itself at 1M vertices.
         pos = W.evaluate_grid_interleaved(waves, xs, xs, t, params.choppiness, ("dx", "dy", "height"), np.float32)
         np.add(pos, _rest(params.size, n), out=pos)
-        foam = W.foam_grid(waves, xs, xs, t, params, np.float32)
-        me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", foam.astype(np.float32).ravel())
+        if shows_foam(obj):
+            foam = W.foam_grid(waves, xs, xs, t, params, np.float32)
+            me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", foam.astype(np.float32).ravel())
     else:  # the paper's pure height field: one field, a sixth of the work
         pos = _rest(params.size, n).copy()
         pos[:, :, 2] = W.evaluate_grid_interleaved(waves, xs, xs, t, 0.0, ("height",), np.float32)[:, :, 0]

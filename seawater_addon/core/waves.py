@@ -294,11 +294,12 @@ _Y_BASIS: dict = {}
 
 
 def _y_basis(waves: WaveSet, ys):
-    """cos and sin of ky y + phase, (Ny, K) float64, cached like _x_basis."""
+    """cos and sin of ky y + phase, (K, Ny) float64 (the layout of the products' right side),
+    cached like _x_basis."""
     key = (waves.ky.tobytes(), waves.phase.tobytes(), ys.tobytes())
     if key not in _Y_BASIS:
         _Y_BASIS.clear()
-        b0 = np.outer(ys, waves.ky) + waves.phase
+        b0 = np.outer(waves.ky, ys) + waves.phase[:, None]
         _Y_BASIS[key] = (np.cos(b0), np.sin(b0))
     return _Y_BASIS[key]
 
@@ -328,17 +329,17 @@ def evaluate_grid_interleaved(waves: WaveSet, xs, ys, t, chop=0.0, fields=FIELDS
     # b = b0 - omega t with b0 = ky y + phase: the angle-addition formulas leave one cos and
     # one sin per wave per frame instead of two per wave and row.
     cb0, sb0 = _y_basis(waves, ys)
-    cw, sw = np.cos(waves.omega * t), np.sin(waves.omega * t)
-    cb, sb = cb0 * cw + sb0 * sw, sb0 * cw - cb0 * sw  # cos b, sin b: (Ny, K)
+    cw, sw = np.cos(waves.omega * t)[:, None], np.sin(waves.omega * t)[:, None]
+    cb, sb = cb0 * cw + sb0 * sw, sb0 * cw - cb0 * sw  # cos b, sin b: (K, Ny)
     w = _field_weights(waves, chop)
     K, F, N = len(waves), len(fields), len(xs)
     B = np.empty((2 * K, F, len(ys)) if planar else (2 * K, len(ys), F), dtype)
     for c, name in enumerate(fields):
         plane = B[:, c, :] if planar else B[:, :, c]
-        if name in _COS_FIELDS:
-            plane[:K], plane[K:] = (cb * w[name]).T, (-sb * w[name]).T
-        else:
-            plane[:K], plane[K:] = (sb * w[name]).T, (cb * w[name]).T
+        wk = w[name][:, None]
+        top, bottom = (cb, sb) if name in _COS_FIELDS else (sb, cb)
+        np.multiply(top, wk, out=plane[:K], casting="same_kind")
+        np.multiply(bottom, -wk if name in _COS_FIELDS else wk, out=plane[K:], casting="same_kind")
     shape = (N, F, len(ys)) if planar else (N, len(ys), F)
     B = B.reshape(2 * K, -1)
     ca, sa, symmetric = _x_basis(waves, xs, dtype)

@@ -247,3 +247,22 @@ def test_a_sea_appended_from_another_file_is_the_same_sea(scene, tmp_path):
     assert not any(g.name.endswith(".001") for g in bpy.data.node_groups if g.name.startswith("SeaWater"))
     assert appended.modifiers["SeaWater"].node_group.name == "SeaWater Sea"
     assert np.max(np.abs(sea_object.evaluated_positions(appended) - want)) < 1e-6
+
+
+def test_fast_playback_foam_matches_the_nodes_and_is_skipped_when_not_shown(scene):
+    from seawater_addon.blender import fast_playback, shading
+
+    params = SeaParams(waves=24, resolution=64, size=60.0, choppiness=2.5, wind_speed=14.0, seed=3)
+    obj = sea_object.create_sea(scene.collection, params, material=shading.sea_material(params))
+    scene.frame_set(12)
+    nodes_foam = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM).copy()
+    assert nodes_foam.max() > 0.5  # breaking crests in view
+    obj.seawater.playback = "NUMPY"
+    prev = fast_playback.preview_of(obj)
+    assert fast_playback.shows_foam(obj)
+    scene.frame_set(12)
+    assert np.max(np.abs(sea_object.evaluated_attribute(prev, node_groups.sea.ATTR_FOAM) - nodes_foam)) < 1e-3
+    shading.surface_node(obj.active_material).inputs["Foam"].default_value = 0.0
+    assert not fast_playback.shows_foam(obj)  # the preview stops paying for foam nobody sees
+    scene.frame_set(20)
+    assert np.max(np.abs(sea_object.evaluated_positions(prev) - reference(params, 20)[0])) < 1e-4
