@@ -1,5 +1,5 @@
-"""What each effect costs: caustics per frame (numpy), lingering foam in the sea's evaluation,
-and in renders (EEVEE, Cycles) the volume depth colour and the caustics floor, each against the
+"""What each effect costs: caustics per frame (numpy), lingering foam in the sea's evaluation
+and its bake, and in renders (EEVEE, Cycles) the volume depth colour and the caustics floor, each against the
 same scene without it, measured in the same run.
 
     .venv/bin/python -m benchmarks.effects [--quick]
@@ -36,20 +36,33 @@ def caustics_cost(quick):
     return rows
 
 
+def bake_cost(scene, obj, frames=6):
+    """Milliseconds per frame of seawater.bake_sea over ``frames`` frames."""
+    bpy.context.view_layer.objects.active = obj
+    scene.frame_start, scene.frame_end = 1, frames
+    t0 = time.perf_counter()
+    assert bpy.ops.seawater.bake_sea() == {"FINISHED"}
+    ms = (time.perf_counter() - t0) * 1000 / frames
+    bpy.ops.seawater.free_bake()
+    scene.frame_start, scene.frame_end = 1, 250
+    return ms
+
+
 def foam_cost(scene, quick):
     rows = []
     for res in (128,) if quick else (128, 256):
         times = {}
         for fade, history in ((0.0, 1), (2.0, 4), (2.0, 8)):
             _clear()
-            sea_object.create_sea(scene.collection, SeaParams(resolution=res, waves=16, choppiness=1.5,
-                                                              foam_fade=fade, foam_history=history))
-            times[(fade, history)] = frame_cost(scene)
-        base = times[(0.0, 1)]
-        for (fade, history), ms in times.items():
+            obj = sea_object.create_sea(scene.collection, SeaParams(resolution=res, waves=16, choppiness=1.5,
+                                                                    foam_fade=fade, foam_history=history))
+            times[(fade, history)] = (frame_cost(scene), bake_cost(scene, obj))
+        base = times[(0.0, 1)][0]
+        for (fade, history), (ms, bake_ms) in times.items():
             rows.append({"vertices": res * res, "foam_fade": fade, "foam_history": history, "ms": ms,
-                         "ratio": ms / base})
-            print(f"foam {res}^2 fade {fade} history {history}: {ms:.1f} ms ({ms / base:.2f}x)")
+                         "ratio": ms / base, "bake_ms_per_frame": bake_ms})
+            print(f"foam {res}^2 fade {fade} history {history}: {ms:.1f} ms ({ms / base:.2f}x), "
+                  f"bake {bake_ms:.1f} ms per frame")
     _clear()
     return rows
 
@@ -102,9 +115,10 @@ def markdown(data):
     out = ["## Effects", "", "| caustics tile | waves | ms per frame |", "|---|---|---|"]
     out += [f"| {r['size']}^2 | {r['waves']} | {r['ms']:.0f} |" for r in data["caustics"]]
     out += ["", "Lingering foam in the sea's evaluation (choppiness 1.5, 16 waves):", "",
-            "| vertices | foam_fade (s) | foam_history | ms per frame | ratio |", "|---|---|---|---|---|"]
-    out += [f"| {r['vertices']} | {r['foam_fade']:g} | {r['foam_history']} | {r['ms']:.1f} | {r['ratio']:.2f}x |"
-            for r in data["foam"]]
+            "| vertices | foam_fade (s) | foam_history | ms per frame | ratio | bake (ms per frame) |",
+            "|---|---|---|---|---|---|"]
+    out += [f"| {r['vertices']} | {r['foam_fade']:g} | {r['foam_history']} | {r['ms']:.1f} | {r['ratio']:.2f}x | "
+            f"{r['bake_ms_per_frame']:.1f} |" for r in data["foam"]]
     out += ["", "Tropical shallows renders (ms), each effect left out in turn:", "",
             "| engine | samples | all effects | without the Cycles volume | without the caustics floor |",
             "|---|---|---|---|---|"]
