@@ -255,3 +255,20 @@ def test_foam_fades_with_the_e_folding_time():
     live = W.foam_grid(waves, xs, xs, t, p)
     assert np.all(live >= then * np.exp(-2.0) - 1e-9)
     assert np.all(live <= 1.0)
+
+
+def test_the_storm_scene_has_the_whitecap_coverage_of_its_wind():
+    """Monahan & O'Muircheartaigh (1980), J. Phys. Oceanogr. 10: whitecap fraction
+    W = 3.84e-6 U^3.41 (U the 10 m wind in m/s): 8.8% at the storm's 19 m/s. The scene's foam
+    threshold is set to give that; the mean foam over the sea must stay within 25% of it."""
+    from pathlib import Path
+
+    from seawater_addon.core.scene_file import load_scene
+
+    p = load_scene(Path(__file__).parents[2] / "sample_scenes" / "storm.toml").sea
+    want = 3.84e-6 * p.wind_speed**3.41
+    ws = W.as_stored(W.make_waves(p))
+    xs = W.grid_coordinates(p.size, 320)  # every other vertex: the same waves, a quarter of the work
+    for t in (1 / 24, 7.0):
+        got = float(W.foam_grid(ws, xs, xs, t, p, np.float32).mean())
+        assert got == pytest.approx(want, rel=0.25), (t, got, want)
