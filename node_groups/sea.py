@@ -160,7 +160,7 @@ def _displace(b, geometry, offset, J, foam, depth):
 
 
 def _wave_sum(b, gin, count, x, y, t, chop, names, depth):
-    """Sums of the named wave terms (of waves.wave_terms) over the wave table: a repeat zone."""
+    """Sums of the named wave terms (of waves.wave_factors) over the wave table: a repeat zone."""
     S = expr.Sock
     zin = b.node("GeometryNodeRepeatInput", depth=depth)
     zout = b.node("GeometryNodeRepeatOutput", depth=depth + 8)

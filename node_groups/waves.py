@@ -9,7 +9,7 @@ One wave of amplitude A, wave vector k = (kx, ky), angular frequency w and phase
     dH/dx = -kx A sin(theta),  dH/dy = -ky A sin(theta)
     dDx/dx = -lambda kx^2/|k| A cos(theta) ... (the Jacobian of the horizontal map)
 
-The Geometry Nodes sea sums :func:`wave_terms` over the wave table in a repeat zone; the
+The Geometry Nodes sea sums :func:`wave_factors` over the wave table in a repeat zone; the
 numpy reference (seawater_addon.core.waves) evaluates the same function directly at
 arbitrary points, and a separable matrix form on grids, tested against both.
 """

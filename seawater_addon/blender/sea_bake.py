@@ -7,8 +7,6 @@ Blender's own, so a packed bake plays from the saved .blend without the add-on.
 """
 from __future__ import annotations
 
-import bpy
-
 from ..core import bake_plan
 from . import sea_object
 

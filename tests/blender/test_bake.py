@@ -79,3 +79,18 @@ def test_bakes_that_cannot_be_kept_are_refused(scene, sea):
 def test_the_estimate_is_a_bound_on_a_measured_bake():
     # 1025^2 vertices, 12 frames, choppy: 248 MB measured in a packed .blend (docs/benchmarks.md)
     assert 248e6 <= bake_plan.bake_bytes(1025, 12) <= 2 * 248e6
+
+
+def test_a_disk_bake_writes_into_the_chosen_folder_and_plays_the_live_sea(scene, sea, tmp_path):
+    live = _live(scene, sea, (3,))
+    folder = tmp_path / "bake"
+    assert bpy.ops.seawater.bake_sea(target="DISK", directory=str(folder)) == {"FINISHED"}
+    assert any(folder.rglob("*")), "nothing written to the bake folder"
+    assert np.array_equal(_live(scene, sea, (3,))[3], live[3])
+
+
+def test_a_disk_bake_of_an_unsaved_file_needs_a_folder(scene, sea):
+    assert not bpy.data.filepath
+    with pytest.raises(RuntimeError, match="directory: expected a folder for the bake"):
+        bpy.ops.seawater.bake_sea(target="DISK")
+    assert not sea_bake.is_baked(sea)
