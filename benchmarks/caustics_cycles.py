@@ -8,6 +8,7 @@ Manifold Next Event Estimation; a second render without the sea gives the sun's 
 on the floor, so the ratio is the floor intensity relative to E L_z: our caustics' unit.
 Both images are averaged over blocks before comparing, to tame the path tracer's noise.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -19,7 +20,7 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from seawater_addon.blender import images, sea_object, session
+from seawater_addon.blender import compat, images, sea_object, session
 from seawater_addon.core import caustics as C
 from seawater_addon.core import waves as W
 from seawater_addon.core.params import SeaParams
@@ -31,13 +32,13 @@ VIEW = 4.0
 DEPTH = 2.5
 SUN = np.array([0.25, 0.1, 1.0])
 IOR = 1.333
-PARAMS = SeaParams(size=TILE, resolution=321, waves=12, tile=True, max_wavelength=TILE, min_wavelength=0.6,
-                   wind_speed=6.0, seed=11)
+PARAMS = SeaParams(
+    size=TILE, resolution=321, waves=12, tile=True, max_wavelength=TILE, min_wavelength=0.6, wind_speed=6.0, seed=11
+)
 
 
 def _material(name, build):
-    m = bpy.data.materials.new(name)
-    m.use_nodes = True
+    m = compat.new_material(name)
     nt = m.node_tree
     nt.nodes.clear()
     out = nt.nodes.new("ShaderNodeOutputMaterial")
@@ -75,8 +76,7 @@ def scene_setup(pixels, samples):
     scene.render.resolution_percentage = 100
     scene.render.film_transparent = False
     scene.view_settings.view_transform = "Standard"
-    world = bpy.data.worlds.new("black")
-    world.use_nodes = True
+    world = compat.new_world("black")
     world.node_tree.nodes["Background"].inputs["Strength"].default_value = 0.0
     scene.world = world
 
@@ -125,7 +125,7 @@ def ours(pixels):
     ws = W.as_stored(W.make_waves(PARAMS))
     size = 1024
     img = C.caustics(ws, TILE, W.sim_time(PARAMS, 1 / 24), SUN, DEPTH, size=size, chop=PARAMS.choppiness, ior=IOR)
-    n = int(round(size * VIEW / TILE))
+    n = round(size * VIEW / TILE)
     lo = (size - n) // 2
     crop = img[lo : lo + n, lo : lo + n]
     f = n // pixels
@@ -151,9 +151,16 @@ def compare(pixels=32, samples=256):
     bpy.ops.wm.read_homefile(use_empty=True)
     cycles = with_sea / bare.mean() * IOR**2
     our = ours(pixels)
-    out = {"pixels": pixels, "samples": samples, "depth_m": DEPTH, "view_m": VIEW,
-           "mean_cycles": float(cycles.mean()), "mean_ours": float(our.mean()),
-           "contrast_ours": float(our.std() / our.mean()), "contrast_cycles": float(cycles.std() / cycles.mean())}
+    out = {
+        "pixels": pixels,
+        "samples": samples,
+        "depth_m": DEPTH,
+        "view_m": VIEW,
+        "mean_cycles": float(cycles.mean()),
+        "mean_ours": float(our.mean()),
+        "contrast_ours": float(our.std() / our.mean()),
+        "contrast_cycles": float(cycles.std() / cycles.mean()),
+    }
     for b in (1, 4):
         c, o = blocks(cycles, b), blocks(our, b)
         out[f"corr_{b}"] = float(np.corrcoef(c.ravel(), o.ravel())[0, 1])
@@ -163,19 +170,26 @@ def compare(pixels=32, samples=256):
 
 
 def markdown(r):
-    return "\n".join([
-        "## Caustics against Cycles (MNEE)", "",
-        f"A {VIEW:g} m square of floor {r['depth_m']:g} m under a tiled 12-wave sea, sun at "
-        f"{math.degrees(math.acos(SUN[2] / np.linalg.norm(SUN))):.0f} degrees from the zenith (0.53 degrees wide), seen "
-        f"from under the water: Cycles' Manifold Next Event Estimation through the sea's own mesh (Glass, IOR 1.333) "
-        f"at {r['pixels']}^2 pixels and {r['samples']} samples, against our caustics image resampled to the same pixels. "
-        "Intensities are relative to the sun's irradiance on a horizontal plane; Cycles' is multiplied by n^2 "
-        "(it does not raise radiance by n^2 on entering the water, which cancels for a camera in air).", "",
-        "| mean (Cycles) | mean (ours) | ratio | correlation per pixel | per 4x4 block | RMS difference per pixel "
-        "| contrast (std/mean) Cycles / ours |",
-        "|---|---|---|---|---|---|---|",
-        f"| {r['mean_cycles']:.3f} | {r['mean_ours']:.3f} | {r['mean_ratio']:.3f} | {r['corr_1']:.3f} | "
-        f"{r['corr_4']:.3f} | {r['rms_1']:.3f} | {r['contrast_cycles']:.3f} / {r['contrast_ours']:.3f} |", ""])
+    return "\n".join(
+        [
+            "## Caustics against Cycles (MNEE)",
+            "",
+            f"A {VIEW:g} m square of floor {r['depth_m']:g} m under a tiled 12-wave sea, sun at "
+            f"{math.degrees(math.acos(SUN[2] / np.linalg.norm(SUN))):.0f} degrees from the zenith (0.53 degrees wide), "
+            "seen from under the water: Cycles' Manifold Next Event Estimation through the sea's own mesh (Glass, "
+            f"IOR 1.333) at {r['pixels']}^2 pixels and {r['samples']} samples, against our caustics image resampled to "
+            "the same pixels. "
+            "Intensities are relative to the sun's irradiance on a horizontal plane; Cycles' is multiplied by n^2 "
+            "(it does not raise radiance by n^2 on entering the water, which cancels for a camera in air).",
+            "",
+            "| mean (Cycles) | mean (ours) | ratio | correlation per pixel | per 4x4 block | RMS difference per pixel "
+            "| contrast (std/mean) Cycles / ours |",
+            "|---|---|---|---|---|---|---|",
+            f"| {r['mean_cycles']:.3f} | {r['mean_ours']:.3f} | {r['mean_ratio']:.3f} | {r['corr_1']:.3f} | "
+            f"{r['corr_4']:.3f} | {r['rms_1']:.3f} | {r['contrast_cycles']:.3f} / {r['contrast_ours']:.3f} |",
+            "",
+        ]
+    )
 
 
 def run(quick=False, out="out/bench"):

@@ -1,4 +1,5 @@
 """Benchmark helpers: medians of repeated runs, machine description, JSON output."""
+
 from __future__ import annotations
 
 import json

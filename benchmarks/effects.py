@@ -4,6 +4,7 @@ same scene without it, measured in the same run.
 
     .venv/bin/python -m benchmarks.effects [--quick]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -14,7 +15,8 @@ from pathlib import Path
 import bpy
 
 from seawater_addon.blender import batch, caustics_floor, render_setup, scene_build, sea_object, session, shading
-from seawater_addon.core import caustics as C, waves as W
+from seawater_addon.core import caustics as C
+from seawater_addon.core import waves as W
 from seawater_addon.core.params import SeaParams
 from seawater_addon.core.scene_file import load_scene
 
@@ -30,7 +32,9 @@ def caustics_cost(quick):
     rows = []
     for size in (256,) if quick else (256, 512):
         it = iter(range(1000))
-        ms = median_ms(lambda: C.caustics(ws, 12.0, next(it) * 0.04, (0.3, 0.2, 0.93), 2.5, size, 0.3), repeats=7)
+        ms = median_ms(
+            lambda it=it, size=size: C.caustics(ws, 12.0, next(it) * 0.04, (0.3, 0.2, 0.93), 2.5, size, 0.3), repeats=7
+        )
         rows.append({"size": size, "waves": len(ws), "ms": ms})
         print(f"caustics {size}^2, {len(ws)} waves: {ms:.0f} ms per frame")
     return rows
@@ -54,15 +58,27 @@ def foam_cost(scene, quick):
         times = {}
         for fade, history in ((0.0, 1), (2.0, 4), (2.0, 8)):
             _clear()
-            obj = sea_object.create_sea(scene.collection, SeaParams(resolution=res, waves=16, choppiness=1.5,
-                                                                    foam_fade=fade, foam_history=history))
+            obj = sea_object.create_sea(
+                scene.collection,
+                SeaParams(resolution=res, waves=16, choppiness=1.5, foam_fade=fade, foam_history=history),
+            )
             times[(fade, history)] = (frame_cost(scene), bake_cost(scene, obj))
         base = times[(0.0, 1)][0]
         for (fade, history), (ms, bake_ms) in times.items():
-            rows.append({"vertices": res * res, "foam_fade": fade, "foam_history": history, "ms": ms,
-                         "ratio": ms / base, "bake_ms_per_frame": bake_ms})
-            print(f"foam {res}^2 fade {fade} history {history}: {ms:.1f} ms ({ms / base:.2f}x), "
-                  f"bake {bake_ms:.1f} ms per frame")
+            rows.append(
+                {
+                    "vertices": res * res,
+                    "foam_fade": fade,
+                    "foam_history": history,
+                    "ms": ms,
+                    "ratio": ms / base,
+                    "bake_ms_per_frame": bake_ms,
+                }
+            )
+            print(
+                f"foam {res}^2 fade {fade} history {history}: {ms:.1f} ms ({ms / base:.2f}x), "
+                f"bake {bake_ms:.1f} ms per frame"
+            )
     _clear()
     return rows
 
@@ -77,6 +93,7 @@ def render_cost(quick, resolution=(96, 54)):
     rows = []
     repeats = 1 if quick else 3
     with tempfile.TemporaryDirectory() as d:
+
         def render_ms():
             batch.render_still(scene, Path(d) / "warm.png")
             samples = []
@@ -95,10 +112,20 @@ def render_cost(quick, resolution=(96, 54)):
             floor.hide_render = True
             no_floor = render_ms()
             floor.hide_render = False
-            rows.append({"engine": engine, "samples": samples, "resolution": list(resolution), "all_ms": full,
-                         "without_volume_ms": no_volume, "without_floor_ms": no_floor})
-            print(f"{engine}: all effects {full:.0f} ms, without the volume {no_volume:.0f} ms, "
-                  f"without the caustics floor {no_floor:.0f} ms")
+            rows.append(
+                {
+                    "engine": engine,
+                    "samples": samples,
+                    "resolution": list(resolution),
+                    "all_ms": full,
+                    "without_volume_ms": no_volume,
+                    "without_floor_ms": no_floor,
+                }
+            )
+            print(
+                f"{engine}: all effects {full:.0f} ms, without the volume {no_volume:.0f} ms, "
+                f"without the caustics floor {no_floor:.0f} ms"
+            )
     t0 = time.perf_counter()
     caustics_floor.update(floor, scene)
     rows.append({"engine": "bake", "caustics_floor_update_ms": (time.perf_counter() - t0) * 1000})
@@ -114,21 +141,37 @@ def run(quick=False):
 def markdown(data):
     out = ["## Effects", "", "| caustics tile | waves | ms per frame |", "|---|---|---|"]
     out += [f"| {r['size']}^2 | {r['waves']} | {r['ms']:.0f} |" for r in data["caustics"]]
-    out += ["", "Lingering foam in the sea's evaluation (choppiness 1.5, 16 waves):", "",
-            "| vertices | foam_fade (s) | foam_history | ms per frame | ratio | bake (ms per frame) |",
-            "|---|---|---|---|---|---|"]
-    out += [f"| {r['vertices']} | {r['foam_fade']:g} | {r['foam_history']} | {r['ms']:.1f} | {r['ratio']:.2f}x | "
-            f"{r['bake_ms_per_frame']:.1f} |" for r in data["foam"]]
-    out += ["", "Tropical shallows renders (ms), each effect left out in turn:", "",
-            "| engine | samples | all effects | without the Cycles volume | without the caustics floor |",
-            "|---|---|---|---|---|"]
+    out += [
+        "",
+        "Lingering foam in the sea's evaluation (choppiness 1.5, 16 waves):",
+        "",
+        "| vertices | foam_fade (s) | foam_history | ms per frame | ratio | bake (ms per frame) |",
+        "|---|---|---|---|---|---|",
+    ]
+    out += [
+        f"| {r['vertices']} | {r['foam_fade']:g} | {r['foam_history']} | {r['ms']:.1f} | {r['ratio']:.2f}x | "
+        f"{r['bake_ms_per_frame']:.1f} |"
+        for r in data["foam"]
+    ]
+    out += [
+        "",
+        "Tropical shallows renders (ms), each effect left out in turn:",
+        "",
+        "| engine | samples | all effects | without the Cycles volume | without the caustics floor |",
+        "|---|---|---|---|---|",
+    ]
     for r in data["renders"]:
         if r["engine"] == "bake":
             continue
-        out.append(f"| {r['engine']} | {r['samples']} | {r['all_ms']:.0f} | {r['without_volume_ms']:.0f} | "
-                   f"{r['without_floor_ms']:.0f} |")
+        out.append(
+            f"| {r['engine']} | {r['samples']} | {r['all_ms']:.0f} | {r['without_volume_ms']:.0f} | "
+            f"{r['without_floor_ms']:.0f} |"
+        )
     bake = next(r for r in data["renders"] if r["engine"] == "bake")
-    out += ["", f"Updating the caustics floor for a frame (the per-frame bake): {bake['caustics_floor_update_ms']:.0f} ms."]
+    out += [
+        "",
+        f"Updating the caustics floor for a frame (the per-frame bake): {bake['caustics_floor_update_ms']:.0f} ms.",
+    ]
     return "\n".join(out) + "\n"
 
 

@@ -3,8 +3,10 @@
 Runs without bpy: PyPI's OpenImageIO (a test dependency) renders text with its own font.
     python -m benchmarks.plot results.json figure9.png
 """
+
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import sys
@@ -12,9 +14,11 @@ import sys
 import OpenImageIO as oiio
 
 W, H, L, R, T, B = 900, 560, 90, 30, 50, 70
-SERIES = (("nodes_fps", "Sea Water, Geometry Nodes", (0.1, 0.45, 0.85)),
-          ("numpy_fps", "Sea Water, numpy playback", (0.0, 0.65, 0.35)),
-          ("ocean_fps", "Blender Ocean modifier", (0.85, 0.35, 0.1)))
+SERIES = (
+    ("nodes_fps", "Sea Water, Geometry Nodes", (0.1, 0.45, 0.85)),
+    ("numpy_fps", "Sea Water, numpy playback", (0.0, 0.65, 0.35)),
+    ("ocean_fps", "Blender Ocean modifier", (0.85, 0.35, 0.1)),
+)
 
 
 def plot(rows, path, machine=""):
@@ -25,8 +29,10 @@ def plot(rows, path, machine=""):
     y0, y1 = math.floor(math.log10(min(fps))), math.ceil(math.log10(max(fps)))
 
     def px(points, f):
-        return (L + (math.log10(points) - x0) / (x1 - x0) * (W - L - R),
-                H - B - (math.log10(f) - y0) / (y1 - y0) * (H - T - B))
+        return (
+            L + (math.log10(points) - x0) / (x1 - x0) * (W - L - R),
+            H - B - (math.log10(f) - y0) / (y1 - y0) * (H - T - B),
+        )
 
     grey = (0.85, 0.85, 0.85)
     for e in range(3, 7):
@@ -43,7 +49,7 @@ def plot(rows, path, machine=""):
     oiio.ImageBufAlgo.render_box(img, L, T, W - R, H - B, (0, 0, 0))
     for i, (key, label, color) in enumerate(SERIES):
         pts = [px(r["points"], r[key]) for r in rows]
-        for (xa, ya), (xb, yb) in zip(pts, pts[1:]):
+        for (xa, ya), (xb, yb) in itertools.pairwise(pts):
             for d in (-1, 0, 1):
                 oiio.ImageBufAlgo.render_line(img, int(xa), int(ya) + d, int(xb), int(yb) + d, color)
         for x, y in pts:
@@ -52,10 +58,12 @@ def plot(rows, path, machine=""):
         oiio.ImageBufAlgo.render_text(img, W - R - 280, T + 26 + 22 * i, label, 16, "", (0, 0, 0))
     ax, ay = px(800, 72)
     oiio.ImageBufAlgo.render_box(img, int(ax) - 5, int(ay) - 5, int(ax) + 5, int(ay) + 5, (0.5, 0, 0.5))
-    oiio.ImageBufAlgo.render_text(img, int(ax) + 8, int(ay) - 8, "paper: 72 FPS at 800 points (GT430)", 14, "",
-                                  (0.5, 0, 0.5))
-    oiio.ImageBufAlgo.render_text(img, L, 32, "Figure 9 again: frames per second against grid points", 20, "",
-                                  (0, 0, 0))
+    oiio.ImageBufAlgo.render_text(
+        img, int(ax) + 8, int(ay) - 8, "paper: 72 FPS at 800 points (GT430)", 14, "", (0.5, 0, 0.5)
+    )
+    oiio.ImageBufAlgo.render_text(
+        img, L, 32, "Figure 9 again: frames per second against grid points", 20, "", (0, 0, 0)
+    )
     oiio.ImageBufAlgo.render_text(img, L + 250, H - 20, "grid points (vertices)", 16, "", (0, 0, 0))
     if machine:
         oiio.ImageBufAlgo.render_text(img, L, H - 4, machine, 12, "", (0.4, 0.4, 0.4))
@@ -64,6 +72,7 @@ def plot(rows, path, machine=""):
 
 
 if __name__ == "__main__":
-    data = json.load(open(sys.argv[1]))
+    with open(sys.argv[1]) as f:
+        data = json.load(f)
     m = data.get("machine", {})
     plot(data["figure9"], sys.argv[2], f"{m.get('cores')} cores, Blender {m.get('blender')}, {m.get('cpu')}")

@@ -1,7 +1,8 @@
 """Every benchmark of the project (make bench): JSON, Figure 9 as PNG, docs/benchmarks.md.
 
-    .venv/bin/python -m benchmarks.run [--quick] [--out out/bench] [--docs docs/benchmarks.md]
+.venv/bin/python -m benchmarks.run [--quick] [--out out/bench] [--docs docs/benchmarks.md]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -18,29 +19,52 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def markdown(data):
     m = data["machine"]
-    out = ["# Benchmarks", "",
-           f"Produced by `make bench` on {data['date']}: {m['cores']} cores ({m['cpu']}), Blender {m['blender']} "
-           f"(bpy module), numpy {m['numpy']}. Medians of several runs; every ratio compares numbers measured in "
-           "the same run.", "", "## Sea evaluation per frame (ms)", "",
-           "Choppiness 0.5. The Geometry Nodes sea always computes foam; the numpy preview only when its "
-           "material shows foam; the Ocean modifier only with its foam layer on (off by default). *Baked* is the "
-           "Geometry Nodes bake of the same sea (`seawater.bake_sea`), played back (measured at the largest wave "
-           "count).", "",
-           "| vertices | waves | Geometry Nodes | numpy | numpy with foam | baked | + normals if drawn "
-           "| Ocean | Ocean with foam | Ocean / numpy | with foam: Ocean / numpy | Ocean with foam / nodes |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    out = [
+        "# Benchmarks",
+        "",
+        f"Produced by `make bench` on {data['date']}: {m['cores']} cores ({m['cpu']}), Blender {m['blender']} "
+        f"(bpy module), numpy {m['numpy']}. Medians of several runs; every ratio compares numbers measured in "
+        "the same run.",
+        "",
+        "## Sea evaluation per frame (ms)",
+        "",
+        "Choppiness 0.5. The Geometry Nodes sea always computes foam; the numpy preview only when its "
+        "material shows foam; the Ocean modifier only with its foam layer on (off by default). *Baked* is the "
+        "Geometry Nodes bake of the same sea (`seawater.bake_sea`), played back (measured at the largest wave "
+        "count).",
+        "",
+        "| vertices | waves | Geometry Nodes | numpy | numpy with foam | baked | + normals if drawn "
+        "| Ocean | Ocean with foam | Ocean / numpy | with foam: Ocean / numpy | Ocean with foam / nodes |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     for r in data["sea_eval"]:
         baked = "" if r["baked_ms"] != r["baked_ms"] else f"{r['baked_ms']:.2f}"
-        out.append(f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} | "
-                   f"{r['numpy_foam_ms']:.1f} | {baked} | {r['normals_ms']:.1f} | {r['ocean_ms']:.1f} | "
-                   f"{r['ocean_foam_ms']:.1f} | {r['numpy_vs_ocean']:.2f}x | {r['numpy_foam_vs_ocean_foam']:.2f}x | "
-                   f"{r['nodes_vs_ocean']:.2f}x |")
-    out += ["", "The paper's pure height field (choppiness 0: no horizontal offset, no Jacobian):", "",
-            "| vertices | waves | Geometry Nodes (ms) | numpy playback (ms) |", "|---|---|---|---|"]
-    out += [f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} |"
-            for r in data["sea_eval_height_field"]]
-    out += ["", "## Figure 9: frames per second against grid points", "", "![Figure 9](figure9.png)", "",
-            "| points | Geometry Nodes FPS | numpy FPS | Ocean modifier FPS |", "|---|---|---|---|"]
+        out.append(
+            f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} | "
+            f"{r['numpy_foam_ms']:.1f} | {baked} | {r['normals_ms']:.1f} | {r['ocean_ms']:.1f} | "
+            f"{r['ocean_foam_ms']:.1f} | {r['numpy_vs_ocean']:.2f}x | {r['numpy_foam_vs_ocean_foam']:.2f}x | "
+            f"{r['nodes_vs_ocean']:.2f}x |"
+        )
+    out += [
+        "",
+        "The paper's pure height field (choppiness 0: no horizontal offset, no Jacobian):",
+        "",
+        "| vertices | waves | Geometry Nodes (ms) | numpy playback (ms) |",
+        "|---|---|---|---|",
+    ]
+    out += [
+        f"| {r['vertices']} | {r['waves']} | {r['nodes_ms']:.1f} | {r['numpy_ms']:.1f} |"
+        for r in data["sea_eval_height_field"]
+    ]
+    out += [
+        "",
+        "## Figure 9: frames per second against grid points",
+        "",
+        "![Figure 9](figure9.png)",
+        "",
+        "| points | Geometry Nodes FPS | numpy FPS | Ocean modifier FPS |",
+        "|---|---|---|---|",
+    ]
     for r in data["figure9"]:
         out.append(f"| {r['points']} | {r['nodes_fps']:.1f} | {r['numpy_fps']:.1f} | {r['ocean_fps']:.1f} |")
     nm = data["normal_maps"]
@@ -49,13 +73,22 @@ def markdown(data):
     out += ["", "| size | per-texel get_color loop (ms) | vectorised (ms) | speed-up |", "|---|---|---|---|"]
     out += [f"| {r['size']}^2 | {r['loop_ms']:.0f} | {r['numpy_ms']:.1f} | {r['speedup']:.0f}x |" for r in nm["loop"]]
     w = nm["write"]
-    out += ["", f"{w['size']}^2 generated in {w['generate_ms']:.0f} ms and written as half EXR in "
-                f"{w['exr_half_ms']:.0f} ms (total {w['generate_ms'] + w['exr_half_ms']:.0f} ms); as 16-bit PNG "
-                f"{w['png16_ms']:.0f} ms.", "", "## Shader cost (default scene)", "",
-            "| engine | samples | resolution | sea material (ms) | Principled water (ms) | ratio |", "|---|---|---|---|---|---|"]
+    out += [
+        "",
+        f"{w['size']}^2 generated in {w['generate_ms']:.0f} ms and written as half EXR in "
+        f"{w['exr_half_ms']:.0f} ms (total {w['generate_ms'] + w['exr_half_ms']:.0f} ms); as 16-bit PNG "
+        f"{w['png16_ms']:.0f} ms.",
+        "",
+        "## Shader cost (default scene)",
+        "",
+        "| engine | samples | resolution | sea material (ms) | Principled water (ms) | ratio |",
+        "|---|---|---|---|---|---|",
+    ]
     for r in data["shader_cost"]:
-        out.append(f"| {r['engine']} | {r['samples']} | {r['resolution'][0]}x{r['resolution'][1]} | "
-                   f"{r['sea_ms']:.0f} | {r['principled_ms']:.0f} | {r['ratio']:.2f}x |")
+        out.append(
+            f"| {r['engine']} | {r['samples']} | {r['resolution'][0]}x{r['resolution'][1]} | "
+            f"{r['sea_ms']:.0f} | {r['principled_ms']:.0f} | {r['ratio']:.2f}x |"
+        )
     if "effects" in data:
         out += ["", effects.markdown(data["effects"]).rstrip("\n")]
     if "caustics_cycles" in data:

@@ -3,6 +3,7 @@ against Blender's Ocean modifier at equal vertex counts, measured in the same ru
 
     .venv/bin/python -m benchmarks.sea_eval [--quick] [--out out/bench]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -39,10 +40,18 @@ def ours(scene, resolution, waves, playback="NODES", choppiness=0.5, foam=False)
     shown = fast_playback.preview_of(obj) if playback == "NUMPY" else obj
     ev = shown.evaluated_get(bpy.context.evaluated_depsgraph_get())
     n = len(ev.data.vertices)
-    normals_ms = median_ms(lambda: (shown.data.update() if playback == "NUMPY" else obj.update_tag(),
-                                    bpy.context.evaluated_depsgraph_get().update(),
-                                    shown.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertex_normals[0]),
-                           repeats=3) if playback == "NUMPY" else float("nan")
+    normals_ms = (
+        median_ms(
+            lambda: (
+                shown.data.update() if playback == "NUMPY" else obj.update_tag(),
+                bpy.context.evaluated_depsgraph_get().update(),
+                shown.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertex_normals[0],
+            ),
+            repeats=3,
+        )
+        if playback == "NUMPY"
+        else float("nan")
+    )
     return ms, n, normals_ms
 
 
@@ -52,8 +61,9 @@ BAKED_FRAMES = list(range(2, 13))
 def baked(scene, resolution, waves, choppiness=0.5):
     """Frame cost of our sea played from its Geometry Nodes bake (seawater.bake_sea)."""
     _clear()
-    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=resolution, waves=waves, size=200.0,
-                                                            choppiness=choppiness))
+    obj = sea_object.create_sea(
+        scene.collection, SeaParams(resolution=resolution, waves=waves, size=200.0, choppiness=choppiness)
+    )
     bpy.context.view_layer.objects.active = obj
     scene.frame_start, scene.frame_end = 1, BAKED_FRAMES[-1]
     assert bpy.ops.seawater.bake_sea() == {"FINISHED"}
@@ -105,15 +115,28 @@ def run(quick=False):
             ff_ms, _, _ = ours(scene, n, k, "NUMPY", foam=True)
             assert g_n == f_n == o_n, (g_n, f_n, o_n)
             b_ms = baked(scene, n, k) if k == ks[-1] else float("nan")
-            row = {"grid": n, "vertices": g_n, "waves": k, "nodes_ms": g_ms, "numpy_ms": f_ms,
-                   "numpy_foam_ms": ff_ms, "normals_ms": normals_ms, "ocean_ms": o_ms, "ocean_foam_ms": of_ms,
-                   "baked_ms": b_ms, "nodes_vs_ocean": of_ms / g_ms, "numpy_vs_ocean": o_ms / f_ms,
-                   "numpy_foam_vs_ocean_foam": of_ms / ff_ms}
+            row = {
+                "grid": n,
+                "vertices": g_n,
+                "waves": k,
+                "nodes_ms": g_ms,
+                "numpy_ms": f_ms,
+                "numpy_foam_ms": ff_ms,
+                "normals_ms": normals_ms,
+                "ocean_ms": o_ms,
+                "ocean_foam_ms": of_ms,
+                "baked_ms": b_ms,
+                "nodes_vs_ocean": of_ms / g_ms,
+                "numpy_vs_ocean": o_ms / f_ms,
+                "numpy_foam_vs_ocean_foam": of_ms / ff_ms,
+            }
             rows.append(row)
-            print(f"{g_n:8d} vertices K={k:3d}: nodes {g_ms:7.1f} ms | numpy {f_ms:6.1f} ms, with foam "
-                  f"{ff_ms:6.1f} ms | baked {b_ms:6.2f} ms (+{normals_ms:5.1f} ms if normals are drawn) | "
-                  f"Ocean {o_ms:7.1f} ms, with foam {of_ms:7.1f} ms | Ocean/numpy {o_ms / f_ms:6.2f}x, "
-                  f"with foam {of_ms / ff_ms:6.2f}x")
+            print(
+                f"{g_n:8d} vertices K={k:3d}: nodes {g_ms:7.1f} ms | numpy {f_ms:6.1f} ms, with foam "
+                f"{ff_ms:6.1f} ms | baked {b_ms:6.2f} ms (+{normals_ms:5.1f} ms if normals are drawn) | "
+                f"Ocean {o_ms:7.1f} ms, with foam {of_ms:7.1f} ms | Ocean/numpy {o_ms / f_ms:6.2f}x, "
+                f"with foam {of_ms / ff_ms:6.2f}x"
+            )
     # The paper's pure height field (choppiness 0) needs one field instead of six.
     pure = []
     for n in sizes:
@@ -147,9 +170,19 @@ def figure9(quick=False, waves=16):
         o_ms, o_n = ocean(scene, R)
         g_ms, g_n, _ = ours(scene, n, waves, "NODES")
         f_ms, _, _ = ours(scene, n, waves, "NUMPY")
-        rows.append({"points": g_n, "ocean_points": o_n, "nodes_fps": 1000 / g_ms, "numpy_fps": 1000 / f_ms,
-                     "ocean_fps": 1000 / o_ms, "waves": waves})
-        print(f"Figure 9: {g_n:8d} points: nodes {1000 / g_ms:7.1f} FPS, numpy {1000 / f_ms:7.1f} FPS, "
-              f"Ocean {1000 / o_ms:7.1f} FPS")
+        rows.append(
+            {
+                "points": g_n,
+                "ocean_points": o_n,
+                "nodes_fps": 1000 / g_ms,
+                "numpy_fps": 1000 / f_ms,
+                "ocean_fps": 1000 / o_ms,
+                "waves": waves,
+            }
+        )
+        print(
+            f"Figure 9: {g_n:8d} points: nodes {1000 / g_ms:7.1f} FPS, numpy {1000 / f_ms:7.1f} FPS, "
+            f"Ocean {1000 / o_ms:7.1f} FPS"
+        )
     _clear()
     return rows

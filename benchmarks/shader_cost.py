@@ -1,19 +1,18 @@
 """What the sea material costs a frame, in EEVEE and Cycles, against a plain Principled
 BSDF water material on the same scene (median of several renders, same process)."""
+
 from __future__ import annotations
 
 import tempfile
 import time
 from pathlib import Path
 
-import bpy
-
-from seawater_addon.blender import batch, render_setup, scene_build, sea_object, session
+from seawater_addon.blender import batch, compat, render_setup, scene_build, sea_object, session
 from seawater_addon.core.scene_file import load_scene
 
 
 def principled_water():
-    mat = bpy.data.materials.new("Principled water")
+    mat = compat.new_material("Principled water")
     bsdf = mat.node_tree.nodes["Principled BSDF"]
     bsdf.inputs["Base Color"].default_value = (0.02, 0.1, 0.12, 1.0)
     bsdf.inputs["Roughness"].default_value = 0.05
@@ -46,9 +45,19 @@ def run(root, quick=False, resolution=(160, 90)):
                     samples_ms.append((time.perf_counter() - t0) * 1000)
                 times[label] = sorted(samples_ms)[len(samples_ms) // 2]
             ratio = times["sea"] / times["principled"]
-            rows.append({"engine": engine, "samples": samples, "resolution": list(resolution),
-                         "sea_ms": times["sea"], "principled_ms": times["principled"], "ratio": ratio})
-            print(f"{engine}: sea material {times['sea']:.0f} ms, Principled water {times['principled']:.0f} ms,"
-                  f" ratio {ratio:.2f}x")
+            rows.append(
+                {
+                    "engine": engine,
+                    "samples": samples,
+                    "resolution": list(resolution),
+                    "sea_ms": times["sea"],
+                    "principled_ms": times["principled"],
+                    "ratio": ratio,
+                }
+            )
+            print(
+                f"{engine}: sea material {times['sea']:.0f} ms, Principled water {times['principled']:.0f} ms,"
+                f" ratio {ratio:.2f}x"
+            )
     sea_object.set_material(sea, ours)
     return rows

@@ -9,12 +9,21 @@ node group and the numpy reference are the same source text.
 
 This module imports no ``bpy``: node creation goes through the tree object handed in.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    import bpy
+
+# What a formula function returns: a numpy array when called with numbers, a Sock when called
+# with sockets. The type checker cannot follow that switch, so it is left open.
+Value = Any
 
 # --------------------------------------------------------------------------------------
 # Node-side values
@@ -24,12 +33,13 @@ import numpy as np
 class Builder:
     """Adds nodes to one node tree and lays them out left to right by dependency depth."""
 
-    tree: object
+    tree: bpy.types.NodeTree
     x0: float = 0.0
     depth_of: dict = field(default_factory=dict)
     rows: dict = field(default_factory=dict)
 
-    def node(self, idname, *, depth=0, **props):
+    def node(self, idname, *, depth=0, **props) -> Any:
+        # Any: the node's class depends on idname (the API stubs type every new node as Node).
         n = self.tree.nodes.new(idname)
         for k, v in props.items():
             setattr(n, k, v)
@@ -63,8 +73,6 @@ def output_socket(node, identifier):
         if s.identifier == identifier:
             return s
     raise KeyError(f"{node.bl_idname} has no output {identifier!r}")
-
-
 
 
 class Sock:
@@ -119,7 +127,7 @@ def _set_vector(socket, value):
 
 def _math(b: Builder, op, *args):
     n = b.node("ShaderNodeMath", depth=b.depth(*args), operation=op)
-    for ident, a in zip(("Value", "Value_001", "Value_002"), args):
+    for ident, a in zip(("Value", "Value_001", "Value_002"), args, strict=False):  # unary ops use fewer
         s = input_socket(n, ident)
         if isinstance(a, Sock):
             if a.vector:
@@ -150,13 +158,13 @@ def _vmath(b: Builder, op, *args, out="Vector"):
     return Sock(b, output_socket(n, out), vector=(out == "Vector"))
 
 
-def _binary(op, a, c):
+def _binary(op, a, c) -> Value:
     b = a.b if isinstance(a, Sock) else c.b
     av = isinstance(a, Sock) and a.vector
     cv = isinstance(c, Sock) and c.vector
     if not (av or cv):
         return _math(b, op, a, c)
-    if av and cv or op in ("ADD", "SUBTRACT"):
+    if (av and cv) or op in ("ADD", "SUBTRACT"):
         return _vmath(b, op, a, c)
     if op == "MULTIPLY":
         return _vmath(b, "SCALE", a, c)
@@ -175,40 +183,40 @@ def _builder(*args) -> Builder:
 # Functions that work on both backends
 
 
-def sqrt(x):
+def sqrt(x) -> Value:
     return _math(x.b, "SQRT", x) if _is_node(x) else np.sqrt(x)
 
 
-def exp(x):
+def exp(x) -> Value:
     return _math(x.b, "EXPONENT", x) if _is_node(x) else np.exp(x)
 
 
-def sin(x):
+def sin(x) -> Value:
     return _math(x.b, "SINE", x) if _is_node(x) else np.sin(x)
 
 
-def cos(x):
+def cos(x) -> Value:
     return _math(x.b, "COSINE", x) if _is_node(x) else np.cos(x)
 
 
-def muladd(a, c, d):
+def muladd(a, c, d) -> Value:
     """a * c + d in one node (Math MULTIPLY_ADD): one pass over a field instead of two."""
     return _math(_builder(a, c, d), "MULTIPLY_ADD", a, c, d) if _is_node(a, c, d) else a * c + d
 
 
-def minimum(a, c):
+def minimum(a, c) -> Value:
     return _math(_builder(a, c), "MINIMUM", a, c) if _is_node(a, c) else np.minimum(a, c)
 
 
-def maximum(a, c):
+def maximum(a, c) -> Value:
     return _math(_builder(a, c), "MAXIMUM", a, c) if _is_node(a, c) else np.maximum(a, c)
 
 
-def clamp(x, lo, hi):
+def clamp(x, lo, hi) -> Value:
     return minimum(maximum(x, lo), hi)
 
 
-def greater(a, c):
+def greater(a, c) -> Value:
     """1.0 where a > c, else 0.0."""
     if _is_node(a, c):
         return _math(_builder(a, c), "GREATER_THAN", a, c)
@@ -216,7 +224,7 @@ def greater(a, c):
     return (np.asarray(a) > c).astype(dt if dt.kind == "f" else np.float64)  # float32 stays float32
 
 
-def safe_div(a, c):
+def safe_div(a, c) -> Value:
     """a / c, 0 where c == 0 (matches Blender's Math DIVIDE)."""
     if _is_node(a, c):
         return a / c
@@ -226,20 +234,20 @@ def safe_div(a, c):
     return out
 
 
-def dot(u, v):
+def dot(u, v) -> Value:
     if _is_node(u, v):
         return _vmath(_builder(u, v), "DOT_PRODUCT", u, v, out="Value")
     return np.einsum("...i,...i->...", u, v)  # no (N, 3) temporary
 
 
-def scale(v, s):
+def scale(v, s) -> Value:
     """A vector times a float."""
     if _is_node(v, s):
         return _vmath(_builder(v, s), "SCALE", v, s)
     return np.asarray(v) * np.asarray(s)[..., None]
 
 
-def normalize(v):
+def normalize(v) -> Value:
     if _is_node(v):
         return _vmath(v.b, "NORMALIZE", v)
     v = np.asarray(v, np.float64)
@@ -247,18 +255,18 @@ def normalize(v):
     return np.divide(v, n, out=np.zeros_like(v), where=(n != 0))
 
 
-def floor(x):
+def floor(x) -> Value:
     return _math(x.b, "FLOOR", x) if _is_node(x) else np.floor(x)
 
 
-def equal(a, c):
+def equal(a, c) -> Value:
     """1.0 where a and c differ by less than 0.5 (integers stored as floats), else 0.0."""
     if _is_node(a, c):
         return _math(_builder(a, c), "COMPARE", a, c, 0.5)
     return (np.abs(np.asarray(a, np.float64) - c) < 0.5).astype(np.float64)
 
 
-def vexp(v):
+def vexp(v) -> Value:
     """Component-wise exp of a vector (Beer-Lambert per RGB channel)."""
     if not _is_node(v):
         return np.exp(np.asarray(v, np.float64))
@@ -272,7 +280,7 @@ def vexp(v):
     return Sock(b, output_socket(comb, "Vector"), vector=True)
 
 
-def splat(x):
+def splat(x) -> Value:
     """A float repeated into a vector."""
     if not _is_node(x):
         x = np.asarray(x, np.float64)
@@ -284,12 +292,12 @@ def splat(x):
     return Sock(b, output_socket(comb, "Vector"), vector=True)
 
 
-def mix(a, c, t):
+def mix(a, c, t) -> Value:
     """Floats: a where t = 0, c where t = 1."""
     return a * (1.0 - t) + c * t
 
 
-def vmix(a, c, t):
+def vmix(a, c, t) -> Value:
     """Vectors: a where t = 0, c where t = 1 (t a float)."""
     return scale(a, 1.0 - t) + scale(c, t)
 

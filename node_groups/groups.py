@@ -6,13 +6,17 @@ values it evaluates; called with node sockets it instantiates its node group (bu
 on first use, or rebuilding it in place when the stored version is older), so a formula
 used inside another group becomes a group node rather than a copy of its nodes.
 """
+
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any, Literal
 
 from . import expr
 
 VERSION_KEY = "seawater_version"
+TreeType = Literal["ShaderNodeTree", "GeometryNodeTree"]
 
 _GROUP_NODE = {"ShaderNodeTree": "ShaderNodeGroup", "GeometryNodeTree": "GeometryNodeGroup"}
 _SOCKET = {
@@ -27,7 +31,7 @@ _SOCKET = {
 }
 
 
-def get_or_create_tree(name: str, tree_type: str, version: int):
+def get_or_create_tree(name: str, tree_type: TreeType, version: int):
     """The node group called ``name``; (re)built when missing or older than ``version``.
 
     Returns ``(tree, fresh)``; a fresh tree is empty and must be filled by the caller.
@@ -85,20 +89,20 @@ def socket_identifier(tree, name: str, in_out: str = "INPUT") -> str:
 
 @dataclass(frozen=True)
 class Formula:
-    fn: object
+    fn: Callable[..., Any]
     name: str
-    tree_type: str
+    tree_type: TreeType
     inputs: tuple  # (name, "FLOAT" | "VECTOR", default)
     outputs: tuple  # (name, "FLOAT" | "VECTOR")
     version: int = 1
 
-    def __call__(self, *args):
+    def __call__(self, *args) -> Any:
         if not expr._is_node(*args):
             return self.fn(*args)
         b = expr._builder(*args)
         group = self.ensure()
         node = b.node(_GROUP_NODE[self.tree_type], depth=b.depth(*args), node_tree=group)
-        for (name, kind, _default), value in zip(self.inputs, args):
+        for (name, kind, _default), value in zip(self.inputs, args, strict=True):
             sock = node.inputs[name]
             if isinstance(value, expr.Sock):
                 b.link(value.socket, sock)
@@ -119,7 +123,7 @@ class Formula:
             res = self.fn(*args)
             res = res if isinstance(res, tuple) else (res,)
             gout = b.node("NodeGroupOutput", depth=max(b.depth_of.values()) + 1)
-            for (n, _k), r in zip(self.outputs, res):
+            for (n, _k), r in zip(self.outputs, res, strict=True):
                 if isinstance(r, expr.Sock):
                     b.link(r.socket, gout.inputs[n])
                 else:

@@ -7,6 +7,7 @@ Conventions: ``I`` is the incident direction (camera -> surface), ``V = -I`` poi
 viewer, ``L`` to the light, ``N`` is the unit normal on the air side. See docs/light-model.md
 for the errata of the printed equations.
 """
+
 from __future__ import annotations
 
 from .expr import PI, clamp, dot, exp, greater, maximum, minimum, mix, normalize, scale, sqrt, vmix

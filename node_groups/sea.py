@@ -7,6 +7,7 @@ The object's own mesh is the wave table: one vertex per wave, with float attribu
 grid by (Dx, Dy, H), animated by the Scene Time node, so the saved file plays and renders
 with Blender alone. Needs bpy (only when called).
 """
+
 from __future__ import annotations
 
 from . import expr, waves
@@ -99,13 +100,20 @@ def _build(tree):
     # only the branch it picks, so the default sea pays for one term per wave, not six.
     acc = _wave_sum(b, gin, waves_count, x, y, t, chop, ACCUMULATED, depth=4)
     J = waves.jacobian(acc["Jxx"], acc["Jyy"], acc["Jxy"])
-    choppy = _displace(b, uv.outputs["Geometry"], (acc["Dx"], acc["Dy"], acc["H"]), J,
-                       _remembered_foam(b, gin, inp, waves_count, x, y, t, chop, J), depth=14)
+    choppy = _displace(
+        b,
+        uv.outputs["Geometry"],
+        (acc["Dx"], acc["Dy"], acc["H"]),
+        J,
+        _remembered_foam(b, gin, inp, waves_count, x, y, t, chop, J),
+        depth=14,
+    )
     flat = _wave_sum(b, gin, waves_count, x, y, t, chop, ("H",), depth=30)
     one = S(b, b.node("ShaderNodeValue", depth=30).outputs["Value"])
     one.socket.node.outputs["Value"].default_value = 1.0
-    pure = _displace(b, uv.outputs["Geometry"], (None, None, flat["H"]), one,
-                     waves.foam_amount(one, threshold, softness), depth=40)
+    pure = _displace(
+        b, uv.outputs["Geometry"], (None, None, flat["H"]), one, waves.foam_amount(one, threshold, softness), depth=40
+    )
     switch = b.node("GeometryNodeSwitch", depth=50, input_type="GEOMETRY")
     b.link(greater(chop, 0.0).socket, switch.inputs["Switch"])
     b.link(pure, switch.inputs["False"])
@@ -130,7 +138,7 @@ def _displace(b, geometry, offset, J, foam, depth):
     evaluation of the wave sum, shared cos/sin terms), store what the shader reads and move
     the grid. A None offset component is 0. Returns the geometry socket."""
     vec = b.node("ShaderNodeCombineXYZ", depth=depth - 1)
-    for axis, term in zip(("X", "Y", "Z"), offset):
+    for axis, term in zip(("X", "Y", "Z"), offset, strict=True):
         if term is not None:
             b.link(term.socket, vec.inputs[axis])
     cap = b.node("GeometryNodeCaptureAttribute", depth=depth, domain="POINT")
@@ -145,8 +153,11 @@ def _displace(b, geometry, offset, J, foam, depth):
     height = b.node("ShaderNodeSeparateXYZ", depth=depth + 1)
     b.link(off, height.inputs["Vector"])
     geo = cap.outputs["Geometry"]
-    values = ((ATTR_HEIGHT, height.outputs["Z"]), (ATTR_JACOBIAN, cap.outputs["Jacobian"]),
-              (ATTR_FOAM, cap.outputs["Foam"]))
+    values = (
+        (ATTR_HEIGHT, height.outputs["Z"]),
+        (ATTR_JACOBIAN, cap.outputs["Jacobian"]),
+        (ATTR_FOAM, cap.outputs["Foam"]),
+    )
     for i, (name, value) in enumerate(values):
         store = b.node("GeometryNodeStoreNamedAttribute", depth=depth + 2 + i, data_type="FLOAT", domain="POINT")
         store.inputs["Name"].default_value = name
@@ -179,7 +190,8 @@ def _wave_sum(b, gin, count, x, y, t, chop, names, depth):
         b.link(attr.outputs["Attribute"], sample.inputs["Value"])
         b.link(zin.outputs["Iteration"], sample.inputs["Index"])
         column[name] = S(b, sample.outputs["Value"])
-    factors = dict(zip(TERMS, waves.wave_factors(x, y, t, *(column[c] for c in WAVE_COLUMNS), chop)))
+    amp, kx, ky, omega, phase = (column[c] for c in WAVE_COLUMNS)
+    factors = dict(zip(TERMS, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop), strict=True))
     for name in names:
         b.link(waves.accumulate(S(b, zin.outputs[name]), factors[name]).socket, zout.inputs[name])
     return {name: S(b, zout.outputs[name]) for name in names}

@@ -19,6 +19,7 @@
 * The ``Debug`` output shows one term (``Debug`` input, see DEBUG) as emission, for the tests.
   It is a separate output so renders compile none of it unless a material output uses it.
 """
+
 from __future__ import annotations
 
 from . import expr, optics
@@ -55,8 +56,13 @@ INPUTS = (
 )
 # Terms also available as plain values, for AOV passes (compiled only where something uses them).
 PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
-OUTPUTS = (("Shader", "SHADER"), ("Shader Through Volume", "SHADER"), ("Volume", "SHADER"), ("Debug", "SHADER"),
-           *PASSES)
+OUTPUTS = (
+    ("Shader", "SHADER"),
+    ("Shader Through Volume", "SHADER"),
+    ("Volume", "SHADER"),
+    ("Debug", "SHADER"),
+    *PASSES,
+)
 
 
 def ensure():
@@ -151,8 +157,9 @@ def _build(tree):
 
     # The volume: absorption coefficient sigma_a = Density * (1 - Color) per channel.
     absorb = inp("Absorption", True)
-    a_max = maximum(maximum(maximum(dot(absorb, (1.0, 0.0, 0.0)), dot(absorb, (0.0, 1.0, 0.0))),
-                            dot(absorb, (0.0, 0.0, 1.0))), 1e-6)
+    a_max = maximum(
+        maximum(maximum(dot(absorb, (1.0, 0.0, 0.0)), dot(absorb, (0.0, 1.0, 0.0))), dot(absorb, (0.0, 0.0, 1.0))), 1e-6
+    )
     light_path = b.node("ShaderNodeLightPath", depth=d)
     not_shadow = 1.0 - Sock(b, light_path.outputs["Is Shadow Ray"])
     volume = _shader(b, "ShaderNodeVolumeAbsorption", d + 2)
@@ -162,8 +169,18 @@ def _build(tree):
     # Debug channels as emission.
     dbg = inp("Debug")
     half = (0.5, 0.5, 0.5)
-    channels = {"F": F, "D": D, "G": G, "SPECULAR": spec, "FRESNEL_VIEW": F_view, "R": R, "T": T, "N": N, "V": V,
-                "FOAM": foam_fac}
+    channels = {
+        "F": F,
+        "D": D,
+        "G": G,
+        "SPECULAR": spec,
+        "FRESNEL_VIEW": F_view,
+        "R": R,
+        "T": T,
+        "N": N,
+        "V": V,
+        "FOAM": foam_fac,
+    }
     value = splat(0.0)
     for name, term in channels.items():
         v = scale(term, 0.5) + half if name in VECTOR_CHANNELS else splat(term)
@@ -175,7 +192,7 @@ def _build(tree):
     b.link(through_volume, gout.inputs["Shader Through Volume"])
     b.link(volume.outputs["Volume"], gout.inputs["Volume"])
     b.link(debug.outputs["Emission"], gout.inputs["Debug"])
-    for (name, _kind), term in zip(PASSES, (F, D, G, spec, R, T)):
+    for (name, _kind), term in zip(PASSES, (F, D, G, spec, R, T), strict=True):
         b.link(term.socket, gout.inputs[name])
     return tree
 

@@ -13,6 +13,7 @@ The Geometry Nodes sea sums :func:`wave_factors` over the wave table in a repeat
 numpy reference (seawater_addon.core.waves) evaluates the same function directly at
 arbitrary points, and a separable matrix form on grids, tested against both.
 """
+
 from __future__ import annotations
 
 from .expr import clamp, cos, exp, floor, greater, maximum, muladd, safe_div, sin, sqrt

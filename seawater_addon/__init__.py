@@ -8,9 +8,11 @@ pure core (seawater_addon.core) and the command line import without Blender's da
 
 def register():
     from .blender import registration
+
     registration.register()
 
 
 def unregister():
     from .blender import registration
+
     registration.unregister()

@@ -4,6 +4,7 @@
 Errors in options, scene files or paths are one line on stderr and exit code 2; a render
 whose frames did not all get written exits 1; success exits 0.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -55,7 +56,9 @@ def build_parser():
     p = _Parser(prog="seawater", description="Sea water for Blender: batch renders and texture generation.")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    r = sub.add_parser("render", help="render a scene file", description="Render a scene file (TOML) in the background.")
+    r = sub.add_parser(
+        "render", help="render a scene file", description="Render a scene file (TOML) in the background."
+    )
     r.add_argument("scene", help="scene file, e.g. sample_scenes/default.toml")
     r.add_argument("--engine", type=str.upper, choices=["EEVEE", "CYCLES"], help="override [render] engine")
     r.add_argument("--frames", help="A or A-B (default: the scene's frame_start-frame_end)")
@@ -64,23 +67,38 @@ def build_parser():
     r.add_argument("--resolution", help="WxH, e.g. 640x360")
     r.add_argument("--samples", type=_positive_int(1, 65536), help="samples per pixel")
     r.add_argument("--format", type=str.upper, choices=["PNG", "EXR"], help="override [render] format")
-    r.add_argument("--passes", action="store_true",
-                   help="with --format exr: a multilayer EXR with the light model's terms (F, D, G, specular, R, T)")
+    r.add_argument(
+        "--passes",
+        action="store_true",
+        help="with --format exr: a multilayer EXR with the light model's terms (F, D, G, specular, R, T)",
+    )
     r.add_argument("--overwrite", action="store_true", help="re-render frames that already exist")
-    r.add_argument("--save-blend", metavar="FILE", help="also save the built scene as a .blend (renders without the add-on)")
+    r.add_argument(
+        "--save-blend", metavar="FILE", help="also save the built scene as a .blend (renders without the add-on)"
+    )
 
-    f = sub.add_parser("figures", help="render every sample scene with both engines and a contact sheet",
-                       description="Render sample_scenes/*.toml with EEVEE and Cycles into a folder with index.md/.html.")
+    f = sub.add_parser(
+        "figures",
+        help="render every sample scene with both engines and a contact sheet",
+        description="Render sample_scenes/*.toml with EEVEE and Cycles into a folder with index.md/.html.",
+    )
     f.add_argument("scenes", nargs="*", help="scene files (default: sample_scenes/*.toml)")
     f.add_argument("--out", default="out/figures", help="output folder (default: out/figures)")
     f.add_argument("--engines", default="eevee,cycles", help="comma-separated engines (default: eevee,cycles)")
     f.add_argument("--resolution", help="WxH for every figure")
     f.add_argument("--samples", type=_positive_int(1, 65536), help="samples per pixel")
 
-    n = sub.add_parser("normal-map", help="write the sphere-disc normal map",
-                       description="Write the paper's TexGenSphereNormalMap texture (PNG or EXR).")
-    n.add_argument("--resolution", type=_spec_arg(NORMAL_MAP["resolution"]), default=10, help="discs per row and column")
-    n.add_argument("--bump-radius", type=_spec_arg(NORMAL_MAP["bump_radius"]), default=0.5, help="disc radius in cell units")
+    n = sub.add_parser(
+        "normal-map",
+        help="write the sphere-disc normal map",
+        description="Write the paper's TexGenSphereNormalMap texture (PNG or EXR).",
+    )
+    n.add_argument(
+        "--resolution", type=_spec_arg(NORMAL_MAP["resolution"]), default=10, help="discs per row and column"
+    )
+    n.add_argument(
+        "--bump-radius", type=_spec_arg(NORMAL_MAP["bump_radius"]), default=0.5, help="disc radius in cell units"
+    )
     n.add_argument("--size", type=_spec_arg(NORMAL_MAP["size"]), default=1024, help="image side in pixels")
     n.add_argument("--depth", help="PNG: 8 or 16 (default 16); EXR: half or float (default half)")
     n.add_argument("-o", "--output", required=True, help="output file, .png or .exr")
@@ -110,24 +128,28 @@ def cmd_render(args):
         if args.samples:
             render["samples"] = args.samples
         if args.passes and render["format"] != "EXR":
-            raise ParameterError("--passes: needs EXR output (--format exr or [render] format = \"EXR\")")
-        first, last = (F.parse_frames(args.frames) if args.frames else (render["frame_start"], render["frame_end"]))
+            raise ParameterError('--passes: needs EXR output (--format exr or [render] format = "EXR")')
+        first, last = F.parse_frames(args.frames) if args.frames else (render["frame_start"], render["frame_end"])
         chunk = F.parse_chunk(args.chunk) if args.chunk else (1, 1)
         render["frame_start"], render["frame_end"] = first, last
         spec = replace(spec, render=render)
         out = Path(args.out)
         _check_out_dir(out)
         frames = F.chunk_frames(first, last, chunk)
-        todo = [f for f in frames
-                if args.overwrite or not F.frame_path(out, spec.name, render["engine"], f, render["format"]).exists()]
-        need = F.frames_bytes(*render["resolution"], render["format"], len(todo), args.passes)
+        todo = [
+            f
+            for f in frames
+            if args.overwrite or not F.frame_path(out, spec.name, render["engine"], f, render["format"]).exists()
+        ]
+        width, height = render["resolution"]
+        need = F.frames_bytes(width, height, render["format"], len(todo), args.passes)
         F.check_free_space(shutil.disk_usage(out).free, need, out)
         if args.save_blend:
             _check_new_file(Path(args.save_blend), args.overwrite, "--save-blend")
     except ParameterError as e:
         return _fail(str(e))
 
-    from .blender import batch, scene_build, session
+    from .blender import batch, compat, scene_build, session
 
     session.start()
     try:
@@ -140,15 +162,17 @@ def cmd_render(args):
 
         for mat in {o.active_material for o in scene.objects if shading.surface_node(o.active_material)}:
             shading.add_passes(mat, scene.view_layers[0])
-        scene.render.image_settings.media_type = "MULTI_LAYER_IMAGE"  # Blender 5.0's multilayer EXR
+        compat.use_multilayer_exr(scene.render.image_settings)
     if args.save_blend:
         session.save_blend(scene, args.save_blend)
         print(f"saved {args.save_blend}")
     t0 = time.perf_counter()
     result = batch.render_frames(scene, frames, out, spec.name, render["engine"], render["format"], args.overwrite)
     total = time.perf_counter() - t0
-    print(f"{len(result.written)} written, {len(result.skipped)} skipped, {len(result.failed)} failed "
-          f"of {len(frames)} frames in {total:.1f} s")
+    print(
+        f"{len(result.written)} written, {len(result.skipped)} skipped, {len(result.failed)} failed "
+        f"of {len(frames)} frames in {total:.1f} s"
+    )
     for frame, msg in sorted(result.failed.items()):
         print(f"failed frame {frame}: {msg}", file=sys.stderr)
     return 0 if result.ok else EXIT_FAILED_FRAMES
@@ -178,10 +202,9 @@ def _check_new_file(path: Path, overwrite, label):
 
 
 def cmd_normal_map(args):
-    from .blender import images, session
+    from .blender import images
     from .core.normalmap import TexGenSphereNormalMap
 
-    session.start(register=False)
     try:
         gen = TexGenSphereNormalMap(args.resolution, args.bump_radius)
         images.check_output(args.output, args.overwrite, "--output")

@@ -5,6 +5,7 @@ The repository root is the extension root, so once installed the library is the 
 package ``bl_ext.<repo>.seawater.node_groups``; in a checkout (tests, the command line) the
 same directory is the top-level package ``node_groups``. Both are the same files.
 """
+
 import importlib
 
 _parent = __package__.rpartition(".")[0]

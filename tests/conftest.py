@@ -1,4 +1,5 @@
 """Shared fixtures. bpy is imported only by tests that need it (tests/blender)."""
+
 import os
 import tempfile
 from pathlib import Path

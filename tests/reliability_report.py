@@ -1,7 +1,8 @@
 """A pytest plugin: robustness tests record what they tried; --reliability-report writes it.
 
-    make reliability   # runs the suite and writes docs/reliability.md
+make reliability   # runs the suite and writes docs/reliability.md
 """
+
 from __future__ import annotations
 
 import datetime
@@ -38,10 +39,15 @@ def pytest_sessionfinish(session, exitstatus):
     if not path:
         return
     failed = [n for n, o in OUTCOMES.items() if o == "failed"]
-    lines = ["# Reliability", "",
-             f"Produced by `make reliability` on {datetime.date.today()} ({platform.machine()}, "
-             f"{len(OUTCOMES)} tests run, {len(failed)} failed). Each row is what one robustness test tried.", "",
-             "| test | what was tried | number | result |", "|---|---|---|---|"]
+    lines = [
+        "# Reliability",
+        "",
+        f"Produced by `make reliability` on {datetime.date.today()} ({platform.machine()}, "
+        f"{len(OUTCOMES)} tests run, {len(failed)} failed). Each row is what one robustness test tried.",
+        "",
+        "| test | what was tried | number | result |",
+        "|---|---|---|---|",
+    ]
     for nodeid, rows in sorted(RECORDS.items()):
         for what, number in rows:
             n = f"{number:g}" if isinstance(number, float) else str(number)

@@ -1,4 +1,5 @@
 """Render the sea shader's debug channels in Cycles and decode them (used by the tests)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -7,7 +8,7 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from seawater_addon.blender import batch, images, render_setup, shading
+from seawater_addon.blender import batch, compat, images, render_setup, shading
 from seawater_addon.nodes import node_groups
 
 DEBUG = node_groups.surface.DEBUG
@@ -34,7 +35,7 @@ def debug_scene(sun_dir=(0.3, -0.4, 0.866), roughness=0.3, ior=1.333, size=48, i
     me.materials.append(mat)
     ball = bpy.data.objects.new("ball", me)
     scene.collection.objects.link(ball)
-    world = bpy.data.worlds.new("black")
+    world = compat.new_world("black")
     world.node_tree.nodes["Background"].inputs["Color"].default_value = (0, 0, 0, 1)
     scene.world = world
     render_setup.configure(scene, "CYCLES", samples=1, resolution=(size, size), file_format="EXR")

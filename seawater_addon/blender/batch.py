@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Batch rendering: one scene file, a list of frames, atomic files, a summary."""
+
 from __future__ import annotations
 
 import os
@@ -55,7 +56,7 @@ def render_frames(scene, frames, out_dir, name, engine, fmt="PNG", overwrite=Fal
         try:
             scene.frame_set(frame)
             render_still(scene, path)
-        except Exception as e:  # reported in the summary and the exit code, never hidden
+        except Exception as e:  # noqa: BLE001  any failure is this frame's: reported in the summary and exit code
             partial_path(path).unlink(missing_ok=True)
             result.failed[frame] = f"{type(e).__name__}: {e}"
             log(f"frame {i} of {n} (#{frame}): FAILED after {time.perf_counter() - t0:.2f} s: {e}")

@@ -6,6 +6,7 @@ and seed over ``tile`` metres (the short waves that focus light), refracted towa
 object's actual direction, and multiplies the floor's albedo in both engines. A frame-change
 handler refreshes it; the image is packed, so a saved file renders the last computed pattern.
 """
+
 from __future__ import annotations
 
 import json
@@ -18,14 +19,24 @@ from bpy.app.handlers import persistent
 from ..core import waves as W
 from ..core.caustics import caustics
 from ..core.params import SeaParams
+from . import images
+from .node_build import new_node
 from .shading import input_socket, output_socket
 
 KEY = "seawater_caustics"
 
 
 def caustic_waves(sea: SeaParams, tile: float, size: int) -> W.WaveSet:
-    params = replace(sea, tile=True, size=tile, max_wavelength=tile, min_wavelength=2.0 * tile / size,
-                     resolution=size + 1, waves=max(sea.waves, 32), loop_period=0.0)
+    params = replace(
+        sea,
+        tile=True,
+        size=tile,
+        max_wavelength=tile,
+        min_wavelength=2.0 * tile / size,
+        resolution=size + 1,
+        waves=max(sea.waves, 32),
+        loop_period=0.0,
+    )
     return W.make_waves_cached(params)
 
 
@@ -41,20 +52,20 @@ def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333, ab
     channel along the mean refracted sun ray); the view's way up is the sea material's.
     """
     img = bpy.data.images.new(floor.name + " Caustics", size, size, float_buffer=True, is_data=True)
-    img.colorspace_settings.name = "Non-Color"
+    images.mark_non_color(img)
     mat = floor.active_material
     nt = mat.node_tree
     bsdf = nt.nodes["Principled BSDF"]
     albedo = tuple(bsdf.inputs["Base Color"].default_value)
-    coords = nt.nodes.new("ShaderNodeTexCoord")
-    mapping = nt.nodes.new("ShaderNodeMapping")
+    coords = new_node(nt, "ShaderNodeTexCoord")
+    mapping = new_node(nt, "ShaderNodeMapping")
     mapping.inputs["Scale"].default_value = (1.0 / tile, 1.0 / tile, 1.0)
     mapping.inputs["Location"].default_value = (0.5, 0.5, 0.0)  # tile origin at -tile/2
-    tex = nt.nodes.new("ShaderNodeTexImage")
+    tex = new_node(nt, "ShaderNodeTexImage")
     tex.name = "Caustics"
     tex.image = img
     tex.extension = "REPEAT"
-    mix = nt.nodes.new("ShaderNodeMix")
+    mix = new_node(nt, "ShaderNodeMix")
     mix.data_type = "RGBA"
     mix.blend_type = "MULTIPLY"
     input_socket(mix, "Factor_Float").default_value = 1.0
@@ -63,8 +74,17 @@ def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333, ab
     nt.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
     nt.links.new(tex.outputs["Color"], input_socket(mix, "B_Color"))
     nt.links.new(output_socket(mix, "Result_Color"), bsdf.inputs["Base Color"])
-    floor[KEY] = json.dumps({"sea": asdict(sea), "sun": sun.name, "tile": tile, "size": size, "ior": ior,
-                             "absorption": list(absorption), "image": img.name})
+    floor[KEY] = json.dumps(
+        {
+            "sea": asdict(sea),
+            "sun": sun.name,
+            "tile": tile,
+            "size": size,
+            "ior": ior,
+            "absorption": list(absorption),
+            "image": img.name,
+        }
+    )
     update(floor, scene)
     return img
 
@@ -83,8 +103,16 @@ def update(floor, scene):
     else:
         t = W.sim_time(sea, scene.frame_current / (scene.render.fps / scene.render.fps_base))
         depth = max(-_world(floor).translation.z, 1e-3)
-        intensity = caustics(caustic_waves(sea, cfg["tile"], cfg["size"]), cfg["tile"], t, L, depth,
-                             cfg["size"], chop=sea.choppiness, ior=cfg["ior"])
+        intensity = caustics(
+            caustic_waves(sea, cfg["tile"], cfg["size"]),
+            cfg["tile"],
+            t,
+            L,
+            depth,
+            cfg["size"],
+            chop=sea.choppiness,
+            ior=cfg["ior"],
+        )
         down = np.exp(-np.asarray(cfg.get("absorption", (0.0, 0.0, 0.0))) * sun_path(L, depth, cfg["ior"]))
         rgba[..., :3] = intensity[..., None] * down  # rows along +y: Blender's bottom-up image order
     img.pixels.foreach_set(rgba.ravel())

@@ -8,7 +8,10 @@ the sea's modifier is hidden in the viewport and a child "preview" mesh, hidden 
 renders, receives the same surface from a frame-change handler through the attribute API
 (``attributes['position'].data.foreach_set``). Renders always use the nodes.
 """
+
 from __future__ import annotations
+
+from typing import cast
 
 import bpy
 import numpy as np
@@ -32,7 +35,9 @@ def _grid_mesh(name, params):
     X, Y = np.meshgrid(xs, xs, indexing="ij")
     me = bpy.data.meshes.new(name)
     me.vertices.add(n * n)
-    me.attributes["position"].data.foreach_set("vector", np.stack([X, Y, 0 * X], -1).astype(np.float32).ravel())
+    cast(bpy.types.FloatVectorAttribute, me.attributes["position"]).data.foreach_set(
+        "vector", np.stack([X, Y, 0 * X], -1).astype(np.float32).ravel()
+    )
     ix, iy = np.meshgrid(np.arange(n - 1), np.arange(n - 1), indexing="ij")
     a = (ix * n + iy).ravel()
     quads = np.stack([a, a + n, a + n + 1, a + 1], -1)

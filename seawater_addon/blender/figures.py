@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Render every sample scene with both engines and write a contact sheet."""
+
 from __future__ import annotations
 
 import html
@@ -26,10 +27,15 @@ def render_figures(scene_files, out_dir, engines=("EEVEE", "CYCLES"), resolution
             images.write_image(tex, gen.image(512), depth="8", overwrite=True)
             row["images"]["texture"] = tex.name
         for engine in engines:
-            render_setup.configure(scene, engine, samples=samples or spec.render["samples"],
-                                   resolution=resolution or spec.render["resolution"])
-            res = batch.render_frames(scene, [spec.render["frame_start"]], out_dir, spec.name, engine,
-                                      overwrite=True, log=log)
+            render_setup.configure(
+                scene,
+                engine,
+                samples=samples or spec.render["samples"],
+                resolution=resolution or spec.render["resolution"],
+            )
+            res = batch.render_frames(
+                scene, [spec.render["frame_start"]], out_dir, spec.name, engine, overwrite=True, log=log
+            )
             if res.ok:
                 row["images"][engine.lower()] = f"{spec.name}_{engine.lower()}_{spec.render['frame_start']:04d}.png"
             else:
@@ -41,8 +47,12 @@ def render_figures(scene_files, out_dir, engines=("EEVEE", "CYCLES"), resolution
 
 def write_contact_sheet(out_dir: Path, rows, engines):
     cols = (["texture"] if any("texture" in r["images"] for r in rows) else []) + [e.lower() for e in engines]
-    md = ["# Sea Water: the paper's figures, regenerated", "",
-          "| figure | " + " | ".join(cols) + " |", "|---" * (len(cols) + 1) + "|"]
+    md = [
+        "# Sea Water: the paper's figures, regenerated",
+        "",
+        "| figure | " + " | ".join(cols) + " |",
+        "|---" * (len(cols) + 1) + "|",
+    ]
     for r in rows:
         cells = [f"![{r['name']} {c}]({r['images'][c]})" if c in r["images"] else "" for c in cols]
         md.append(f"| **{r['name']}**<br>{r['description']} | " + " | ".join(cells) + " |")
@@ -51,10 +61,13 @@ def write_contact_sheet(out_dir: Path, rows, engines):
     for r in rows:
         imgs = "".join(
             f'<figure><img src="{html.escape(r["images"][c])}" width="320"><figcaption>{c}</figcaption></figure>'
-            for c in cols if c in r["images"]
+            for c in cols
+            if c in r["images"]
         )
-        body.append(f"<section><h2>{html.escape(r['name'])}</h2><p>{html.escape(r['description'])}</p>"
-                    f'<div style="display:flex;gap:8px">{imgs}</div></section>')
+        body.append(
+            f"<section><h2>{html.escape(r['name'])}</h2><p>{html.escape(r['description'])}</p>"
+            f'<div style="display:flex;gap:8px">{imgs}</div></section>'
+        )
     (out_dir / "index.html").write_text(
         "<!doctype html><meta charset=utf-8><title>Sea Water figures</title>"
         "<style>body{font-family:sans-serif}figure{margin:0}</style>"

@@ -4,6 +4,7 @@
 Files are written to a temporary name beside the target and renamed, so a reader never
 sees half an image, and an existing file is only replaced when the caller says so.
 """
+
 from __future__ import annotations
 
 import os
@@ -23,7 +24,7 @@ DEFAULT_DEPTH = {".png": "16", ".exr": "half"}
 
 def oiio():
     bpy.utils.expose_bundled_modules()
-    import OpenImageIO
+    import OpenImageIO  # pyright: ignore[reportMissingImports]  Blender's bundled copy, exposed just above
 
     return OpenImageIO
 
@@ -93,10 +94,16 @@ def load_data_image(path, name=None, pack=False):
     if name:
         img.name = name
     img.reload()
-    img.colorspace_settings.name = "Non-Color"
+    mark_non_color(img)
     if pack:
         img.pack()
     return img
+
+
+def mark_non_color(img):
+    """Data, not colour: no view transform on normals, caustics and masks."""
+    # The stubs type the name as the default config's enum, which spells "Non-Color" otherwise.
+    img.colorspace_settings.name = "Non-Color"  # pyright: ignore[reportAttributeAccessIssue]
 
 
 def data_image_from_pixels(name, pixels):
@@ -107,10 +114,11 @@ def data_image_from_pixels(name, pixels):
         if img is not None:
             bpy.data.images.remove(img)
         img = bpy.data.images.new(name, w, h, alpha=False, float_buffer=True, is_data=True)
-    img.colorspace_settings.name = "Non-Color"  # before the pixels: changing it regenerates them
+    mark_non_color(img)  # before the pixels: changing it regenerates them
     rgba = np.ones((h, w, 4), np.float32)
     rgba[..., :3] = pixels[::-1]  # Blender stores rows bottom-up
-    img.pixels.foreach_set(rgba.ravel())
+    # Any buffer will do, not only a Sequence; the 4.5 and 5.0 stubs type pixels as a float.
+    img.pixels.foreach_set(rgba.ravel())  # pyright: ignore[reportArgumentType, reportAttributeAccessIssue]
     img.update()
     img.file_format = "OPEN_EXR"  # packed losslessly as float (PNG would quantise to 8 bits)
     img.pack()

@@ -4,6 +4,7 @@
 Every group carries its version (``seawater_version``); ``ensure()`` rebuilds an older one in
 place, so modifiers and materials that use it keep working and no ``.001`` copy appears.
 """
+
 from __future__ import annotations
 
 import bpy
@@ -20,8 +21,11 @@ GROUPS = {
 def outdated():
     """Names of this add-on's node groups in the file that are older than this version."""
     key = node_groups.groups.VERSION_KEY
-    return [name for name, (version, _) in GROUPS.items()
-            if name in bpy.data.node_groups and bpy.data.node_groups[name].get(key, 0) < version]
+    return [
+        name
+        for name, (version, _) in GROUPS.items()
+        if name in bpy.data.node_groups and bpy.data.node_groups[name].get(key, 0) < version
+    ]
 
 
 def migrate():
@@ -49,7 +53,9 @@ def merge_duplicates():
         main = bpy.data.node_groups.get(base)
         if main is None or main.get(key, 0) != version:
             continue
-        for dup in [g for g in bpy.data.node_groups if g.name.startswith(base + ".") and g.name[len(base) + 1:].isdigit()]:
+        for dup in [
+            g for g in bpy.data.node_groups if g.name.startswith(base + ".") and g.name[len(base) + 1 :].isdigit()
+        ]:
             if dup.get(key, 0) == version and dup.library is None:
                 dup.user_remap(main)
                 removed.append(dup.name)

@@ -14,7 +14,8 @@ from . import sea_bake, sea_object
 def _run_bake_operator(op, obj):
     """Blender's own bake operators are the only API for bakes; they need the object in context."""
     bake = sea_bake.bake_of(obj)
-    with bpy.context.temp_override(object=obj, active_object=obj, selected_objects=[obj]):
+    # The stubs' ContextTempOverride lacks __enter__/__exit__; it is Blender's documented context manager.
+    with bpy.context.temp_override(object=obj, active_object=obj, selected_objects=[obj]):  # pyright: ignore[reportGeneralTypeIssues]
         return op(session_uid=obj.session_uid, modifier_name=sea_object.MODIFIER, bake_id=bake.bake_id)
 
 
@@ -55,8 +56,9 @@ class SEAWATER_OT_bake_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
         except (ParameterError, OSError) as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
-        if obj.seawater.playback == "NUMPY":  # the bake plays faster than the numpy preview
-            obj.seawater.playback = "NODES"
+        s = obj.seawater  # pyright: ignore[reportAttributeAccessIssue]  registered by props.register_pointers
+        if s.playback == "NUMPY":  # the bake plays faster than the numpy preview
+            s.playback = "NODES"
         sea_bake.configure(obj, first, last, self.target, directory)
         if _run_bake_operator(bpy.ops.object.geometry_node_bake_single, obj) != {"FINISHED"}:
             self.report({"ERROR"}, "Blender's bake did not finish (see the console)")

@@ -46,7 +46,8 @@ class SEAWATER_OT_generate_normal_map(bpy.types.Operator):
         except ParameterError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
-        self.report({"INFO"}, f"Normal map {img.name} ({img.size[0]}x{img.size[1]})")
+        w, h = img.size[:]  # pyright: ignore[reportIndexIssue]  the stubs' bpy_prop_array lacks __getitem__
+        self.report({"INFO"}, f"Normal map {img.name} ({w}x{h})")
         return {"FINISHED"}
 
     def execute(self, context):  # scripts and background mode: all at once
@@ -80,7 +81,7 @@ class SEAWATER_OT_generate_normal_map(bpy.types.Operator):
         if event.type != "TIMER":
             return {"PASS_THROUGH"}
         r1 = min(self._row + self.BAND, self._size)
-        self._pixels[self._row:r1] = self._gen.rows(self._size, self._size, self._row, r1)
+        self._pixels[self._row : r1] = self._gen.rows(self._size, self._size, self._row, r1)
         self._row = r1
         wm.progress_update(r1)
         if r1 < self._size:

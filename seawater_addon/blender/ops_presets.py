@@ -49,9 +49,9 @@ class SEAWATER_MT_sea_presets(bpy.types.Menu):
     preset_subdir = SUBDIR
     preset_operator = "script.execute_preset"
 
-    def draw(self, context):
+    def draw(self, context: bpy.types.Context):
         layout = self.layout
-        for key, p in PRESETS.items():
+        for key, _p in PRESETS.items():
             layout.operator("seawater.apply_preset", text=key.replace("_", " ").title()).name = key
         layout.separator()
         bpy.types.Menu.draw_preset(self, context)  # the artist's saved presets

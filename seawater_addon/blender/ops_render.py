@@ -7,7 +7,8 @@ from . import render_setup
 
 
 def scene_sun(scene):
-    return next((o for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN"), None)
+    """The scene's first sun light object, or None."""
+    return next((o for o in scene.objects if isinstance(o.data, bpy.types.SunLight)), None)
 
 
 class SEAWATER_OT_setup_render(bpy.types.Operator):
@@ -24,8 +25,9 @@ class SEAWATER_OT_setup_render(bpy.types.Operator):
     samples: bpy.props.IntProperty(name="Samples", default=16, min=1, max=65536)
 
     def execute(self, context):
-        render_setup.configure(context.scene, self.engine, samples=self.samples, sun=scene_sun(context.scene),
-                               file_format=None)
+        render_setup.configure(
+            context.scene, self.engine, samples=self.samples, sun=scene_sun(context.scene), file_format=None
+        )
         self.report({"INFO"}, f"{self.engine} set up for the sea ({self.samples} samples)")
         return {"FINISHED"}
 

@@ -35,8 +35,12 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
     def execute(self, context):
         try:
             params = SeaParams(
-                size=self.size, resolution=self.resolution, waves=self.waves,
-                spectrum=self.spectrum, wind_speed=self.wind_speed, seed=self.seed,
+                size=self.size,
+                resolution=self.resolution,
+                waves=self.waves,
+                spectrum=self.spectrum,
+                wind_speed=self.wind_speed,
+                seed=self.seed,
             )
             obj = sea_object.create_sea(context.collection, params, material=shading.sea_material())
         except ParameterError as e:
@@ -59,7 +63,7 @@ class SEAWATER_OT_update_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
     def execute(self, context):
         obj = context.active_object
         if not sea_object.update_sea(obj):
-            self.report({"ERROR"}, obj.seawater.error)
+            self.report({"ERROR"}, obj.seawater.error)  # pyright: ignore[reportAttributeAccessIssue]  registered by props.register_pointers
             return {"CANCELLED"}
         return {"FINISHED"}
 

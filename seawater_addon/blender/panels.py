@@ -1,11 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The "Sea Water" sidebar tab of the 3D View (N panel)."""
+
 from __future__ import annotations
 
 import bpy
 
 from ..core.params import SEA_SPECS
 from . import sea_bake, sea_object, shading
+from .ops_render import scene_sun
 
 
 class _SeaWaterPanel:
@@ -36,7 +38,7 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.use_property_split = True
-        s = context.active_object.seawater
+        s = context.active_object.seawater  # pyright: ignore[reportAttributeAccessIssue]  registered by props.register_pointers
         if s.error:
             layout.label(text=s.error, icon="ERROR")
         row = layout.row(align=True)
@@ -63,7 +65,7 @@ class SEAWATER_PT_normal_map(_SeaWaterPanel, bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.use_property_split = True
-        s = context.scene.seawater
+        s = context.scene.seawater  # pyright: ignore[reportAttributeAccessIssue]  registered by props.register_pointers
         layout.prop(s, "normal_map_resolution")
         layout.prop(s, "normal_map_bump_radius")
         layout.prop(s, "normal_map_size")
@@ -84,6 +86,8 @@ class SEAWATER_PT_shading(_SeaWaterPanel, bpy.types.Panel):
         layout = self.layout
         layout.use_property_split = True
         node = shading.surface_node(context.active_object.active_material)
+        if node is None:  # poll checked it; a draw must never raise
+            return
         for name in shading.PANEL_INPUTS:
             layout.prop(node.inputs[name], "default_value", text=name)
 
@@ -96,7 +100,7 @@ class SEAWATER_PT_lighting(_SeaWaterPanel, bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.use_property_split = True
-        sun = next((o for o in context.scene.objects if o.type == "LIGHT" and o.data.type == "SUN"), None)
+        sun = scene_sun(context.scene)
         if sun is None:
             layout.label(text="No sun light in the scene", icon="INFO")
             return

@@ -109,11 +109,12 @@ SEAWATER_PG_scene = type(
 classes = (SEAWATER_PG_sea, SEAWATER_PG_scene)
 
 
+# The add-on's own properties on Blender's types: the API stubs cannot know them.
 def register_pointers():
-    bpy.types.Object.seawater = bpy.props.PointerProperty(type=SEAWATER_PG_sea)
-    bpy.types.Scene.seawater = bpy.props.PointerProperty(type=SEAWATER_PG_scene)
+    bpy.types.Object.seawater = bpy.props.PointerProperty(type=SEAWATER_PG_sea)  # pyright: ignore[reportAttributeAccessIssue]
+    bpy.types.Scene.seawater = bpy.props.PointerProperty(type=SEAWATER_PG_scene)  # pyright: ignore[reportAttributeAccessIssue]
 
 
 def unregister_pointers():
-    del bpy.types.Scene.seawater
-    del bpy.types.Object.seawater
+    del bpy.types.Scene.seawater  # pyright: ignore[reportAttributeAccessIssue]
+    del bpy.types.Object.seawater  # pyright: ignore[reportAttributeAccessIssue]

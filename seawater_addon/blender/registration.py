@@ -1,10 +1,22 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Register every module's ``classes`` tuple, then the ``seawater`` pointers."""
+
 from __future__ import annotations
 
 import bpy
 
-from . import caustics_floor, fast_playback, migrate, ops_bake, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
+from . import (
+    caustics_floor,
+    fast_playback,
+    migrate,
+    ops_bake,
+    ops_normal_map,
+    ops_presets,
+    ops_render,
+    ops_sea,
+    panels,
+    props,
+)
 
 MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, panels)
 # Work that only runs with the add-on: fast viewport playback and floor caustics per frame,

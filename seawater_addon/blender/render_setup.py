@@ -1,11 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Render settings for the sea, in EEVEE (the real-time preview) and Cycles (the check)."""
+
 from __future__ import annotations
 
-ENGINE_IDS = {"EEVEE": "BLENDER_EEVEE", "CYCLES": "CYCLES"}
+from .compat import EEVEE_ENGINE
+
+ENGINE_IDS = {"EEVEE": EEVEE_ENGINE, "CYCLES": "CYCLES"}
 
 
-def configure(scene, engine, samples=16, resolution=None, sun=None, file_format="PNG"):
+def configure(scene, engine, samples=16, resolution=None, sun=None, file_format: str | None = "PNG"):
     """Set what the sea needs and nothing else: engine, samples, ray tracing, shadows.
 
     ``resolution`` and ``file_format`` None leave the user's output settings alone.

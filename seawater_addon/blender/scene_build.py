@@ -1,14 +1,17 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Build a Blender scene from a validated scene file (core.scene_file.SceneSpec)."""
+
 from __future__ import annotations
 
 import math
+from typing import Any, cast
 
 import bpy
 from mathutils import Vector
 
 from ..core.scene_file import SceneSpec
-from . import caustics_floor, render_setup, sea_object, shading, sphere
+from . import caustics_floor, compat, render_setup, sea_object, shading, sphere
+from .node_build import new_node
 
 
 def sun_vector(elevation_deg, azimuth_deg):
@@ -48,7 +51,7 @@ def _fill(scene, spec: SceneSpec):
     scene.collection.objects.link(cam)
     scene.camera = cam
 
-    sun_data = bpy.data.lights.new(spec.name + " Sun", "SUN")
+    sun_data = cast(bpy.types.SunLight, bpy.data.lights.new(spec.name + " Sun", "SUN"))
     sun_data.energy = spec.sun["strength"]
     sun_data.color = spec.sun["color"]
     sun_data.angle = math.radians(spec.sun["angle"])
@@ -65,12 +68,21 @@ def _fill(scene, spec: SceneSpec):
     if spec.floor["enabled"]:
         floor = _floor(scene, spec)
         if spec.floor["caustics"]:
-            caustics_floor.attach(scene, floor, spec.sea, sun, spec.floor["caustics_tile"], spec.floor["caustics_size"],
-                                  spec.shading["ior"], spec.shading["absorption"])
+            caustics_floor.attach(
+                scene,
+                floor,
+                spec.sea,
+                sun,
+                spec.floor["caustics_tile"],
+                spec.floor["caustics_size"],
+                spec.shading["ior"],
+                spec.shading["absorption"],
+            )
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
-    render_setup.configure(scene, r["engine"], samples=r["samples"], resolution=r["resolution"],
-                           sun=sun, file_format=r["format"])
+    render_setup.configure(
+        scene, r["engine"], samples=r["samples"], resolution=r["resolution"], sun=sun, file_format=r["format"]
+    )
     return scene
 
 
@@ -79,8 +91,8 @@ def _floor(scene, spec: SceneSpec):
     half = spec.sea.size / 2.0
     me = bpy.data.meshes.new(spec.name + " Floor")
     me.from_pydata([(-half, -half, 0), (half, -half, 0), (half, half, 0), (-half, half, 0)], [], [(0, 1, 2, 3)])
-    mat = bpy.data.materials.new(spec.name + " Floor")
-    bsdf = mat.node_tree.nodes.get("Principled BSDF")
+    mat = compat.new_material(spec.name + " Floor")
+    bsdf: Any = mat.node_tree.nodes["Principled BSDF"]  # Any: its sockets are typed as the base class
     bsdf.inputs["Base Color"].default_value = (*spec.floor["color"], 1.0)
     bsdf.inputs["Roughness"].default_value = 0.9
     me.materials.append(mat)
@@ -92,22 +104,20 @@ def _floor(scene, spec: SceneSpec):
 
 def _world(spec: SceneSpec):
     sky = spec.sky
-    world = bpy.data.worlds.new(spec.name + " Sky")
+    world = compat.new_world(spec.name + " Sky")
     nt = world.node_tree
     nt.nodes.clear()
-    bg = nt.nodes.new("ShaderNodeBackground")
-    out = nt.nodes.new("ShaderNodeOutputWorld")
+    bg = new_node(nt, "ShaderNodeBackground")
+    out = new_node(nt, "ShaderNodeOutputWorld")
     nt.links.new(bg.outputs["Background"], out.inputs["Surface"])
     bg.inputs["Strength"].default_value = sky["strength"]
     if sky["type"] == "COLOR":
         bg.inputs["Color"].default_value = (*sky["color"], 1.0)
         return world
-    tex = nt.nodes.new("ShaderNodeTexSky")
-    tex.sky_type = "MULTIPLE_SCATTERING"
+    tex = new_node(nt, "ShaderNodeTexSky")
+    compat.set_physical_sky(tex, sky["air_density"], sky["aerosol_density"])
     tex.sun_disc = False  # the sun lamp and the material's Eq. 5 highlight stand for it
     tex.sun_elevation = math.radians(max(spec.sun["elevation"], 0.0))
     tex.sun_rotation = math.radians(spec.sun["azimuth"] + 90.0)
-    tex.air_density = sky["air_density"]
-    tex.aerosol_density = sky["aerosol_density"]
     nt.links.new(tex.outputs["Color"], bg.inputs["Color"])
     return world

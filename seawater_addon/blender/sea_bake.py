@@ -5,6 +5,7 @@ Baked playback reads the stored geometry instead of summing waves: 1025^2 vertic
 waves play in under a millisecond of depsgraph time (docs/benchmarks.md). The bake is
 Blender's own, so a packed bake plays from the saved .blend without the add-on.
 """
+
 from __future__ import annotations
 
 from ..core import bake_plan
@@ -49,8 +50,7 @@ def configure(obj, first: int, last: int, target: str, directory: str = ""):
 
 
 def remember(obj, first: int, last: int, target: str):
-    obj[KEY] = {"key": bake_plan.bake_key(sea_object.params_of(obj)), "first": first, "last": last,
-                "target": target}
+    obj[KEY] = {"key": bake_plan.bake_key(sea_object.params_of(obj)), "first": first, "last": last, "target": target}
 
 
 def forget(obj):

@@ -4,7 +4,10 @@
 Settings live on ``object.seawater``; :func:`update_sea` rewrites the wave table and the
 modifier inputs in place, so editing a setting never creates a new object or node group.
 """
+
 from __future__ import annotations
+
+from typing import cast
 
 import bpy
 import numpy as np
@@ -12,6 +15,7 @@ import numpy as np
 from ..core import waves as W
 from ..core.params import SEA_SPECS, SeaParams, check_grid_fits
 from ..nodes import node_groups
+from . import compat
 
 sea_group = node_groups.sea
 MODIFIER = "SeaWater"
@@ -49,7 +53,7 @@ class ActiveSeaPoll:
     @classmethod
     def poll(cls, context):
         if not is_sea(context.active_object):
-            cls.poll_message_set(cls.poll_message)
+            cls.poll_message_set(cls.poll_message)  # pyright: ignore[reportAttributeAccessIssue]  a mixin of Operators
             return False
         return True
 
@@ -71,7 +75,7 @@ def apply_params(obj, params: SeaParams):
     mod = obj.modifiers[MODIFIER]
     tree = mod.node_group
     for socket, field in _INPUTS.items():
-        mod[node_groups.groups.socket_identifier(tree, socket)] = getattr(params, field)
+        compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, socket), getattr(params, field))
     obj.update_tag()
 
 
@@ -89,7 +93,7 @@ def set_params(obj, params: SeaParams):
 def set_material(obj, material):
     """The sea's material, carried by the modifier (the generated grid has no slots)."""
     mod = obj.modifiers[MODIFIER]
-    mod[node_groups.groups.socket_identifier(mod.node_group, "Material")] = material
+    compat.set_modifier_input(mod, node_groups.groups.socket_identifier(mod.node_group, "Material"), material)
     if not obj.data.materials:
         obj.data.materials.append(material)  # so the material panel and active_material show it
     else:
@@ -121,9 +125,9 @@ def create_sea(collection, params: SeaParams, name: str = "Sea", material=None):
     mesh = bpy.data.meshes.new(name + " Waves")
     obj = bpy.data.objects.new(name, mesh)
     try:
-        mod = obj.modifiers.new(MODIFIER, "NODES")
+        mod = cast(bpy.types.NodesModifier, obj.modifiers.new(MODIFIER, "NODES"))
         mod.node_group = tree
-        obj.seawater.is_sea = True
+        obj.seawater.is_sea = True  # pyright: ignore[reportAttributeAccessIssue]  registered by props.register_pointers
         # Light reaches the floor through the surface as transmitted light (and the caustics
         # texture), not as a shadow: a refractive surface would block every shadow ray.
         obj.visible_shadow = False

@@ -1,20 +1,38 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Running the add-on outside Blender's UI: the command line and tests (bpy as a module)."""
+
 from __future__ import annotations
+
+import atexit
 
 import bpy
 
 _registered = False
 
 
-def start(register=True):
-    """Register the add-on once per process so operators and properties exist."""
+def start():
+    """Register the add-on once per process so operators and properties exist; it is
+    unregistered again when the process exits."""
     global _registered
-    if register and not _registered:
+    if not _registered:
         from .. import register as register_addon
 
         register_addon()
         _registered = True
+        atexit.register(stop)
+
+
+def stop():
+    """Unregister the add-on (at exit). Its handlers would otherwise keep bpy alive through the
+    interpreter's teardown, and bpy 4.5 then hangs in exit(): its sound thread's condition
+    variable is destroyed while the thread still waits on it (measured: every multi-frame
+    render on 4.5 hung after its last frame)."""
+    global _registered
+    if _registered:
+        from .. import unregister as unregister_addon
+
+        unregister_addon()
+        _registered = False
 
 
 def make_current(scene):

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The sea material: the "SeaWater Surface" group fed by the geometry, a detail normal map
 and the sun (through drivers, so moving the sun moves the highlight without Python)."""
+
 from __future__ import annotations
 
 import math
@@ -8,10 +9,12 @@ import math
 import bpy
 import numpy as np
 
-from ..core import normalmap, waves as W
+from ..core import normalmap
+from ..core import waves as W
 from ..core.params import SHADING_SPECS, SeaParams, defaults
 from ..nodes import node_groups
-from . import images
+from . import compat, images
+from .node_build import new_node
 
 surface = node_groups.surface
 input_socket, output_socket = node_groups.expr.input_socket, node_groups.expr.output_socket
@@ -54,7 +57,7 @@ def add_passes(material, view_layer):
             aov = view_layer.aovs.add()
             aov.name = aov_name
             aov.type = "VALUE" if kind == "FLOAT" else "COLOR"
-        node = nt.nodes.new("ShaderNodeOutputAOV")
+        node = new_node(nt, "ShaderNodeOutputAOV")
         node.aov_name = aov_name
         node.location = (700, -400 - 120 * i)
         nt.links.new(group.outputs[name], node.inputs["Value" if kind == "FLOAT" else "Color"])
@@ -106,8 +109,14 @@ def detail_image(sea: SeaParams, shading: dict):
     """The sea-detail normal map: the spectrum's waves shorter than the geometry's."""
     k_min = 2.0 * np.pi / sea.shortest_geometry_wavelength  # the map starts where the grid stops
     pixels = normalmap.detail_normal_map(
-        shading["detail_size"], shading["detail_tile"], lambda w: W.spectrum(sea, w),
-        k_min, math.radians(sea.wind_direction), sea.spreading, sea.seed, sea.depth,
+        shading["detail_size"],
+        shading["detail_tile"],
+        lambda w: W.spectrum(sea, w),
+        k_min,
+        math.radians(sea.wind_direction),
+        sea.spreading,
+        sea.seed,
+        sea.depth,
     )
     return images.data_image_from_pixels(DETAIL_IMAGE, pixels)
 
@@ -124,17 +133,17 @@ FOAM_TEXTURE_CONTRAST = 0.7  # 0: flat foam; 1: the thinnest patches vanish
 def _foam_texture(nt, amount, sea_size):
     """The foam coverage broken into patches: amount x (1 - contrast (1 - noise)), the noise in
     UV space (it rides on the displaced surface, like the foam) at FOAM_TEXTURE_SIZE metres."""
-    uv = nt.nodes.new("ShaderNodeUVMap")
+    uv = new_node(nt, "ShaderNodeUVMap")
     uv.uv_map = node_groups.sea.UV_MAP
     uv.location = (-700, -450)
-    noise = nt.nodes.new("ShaderNodeTexNoise")
+    noise = new_node(nt, "ShaderNodeTexNoise")
     noise.name = noise.label = FOAM_TEXTURE
     noise.location = (-500, -450)
     noise.inputs["Scale"].default_value = sea_size / FOAM_TEXTURE_SIZE
     noise.inputs["Detail"].default_value = 6.0
     noise.inputs["Roughness"].default_value = 0.6
     _link(nt, uv.outputs["UV"], noise.inputs["Vector"])
-    patches = nt.nodes.new("ShaderNodeMapRange")  # noise 0.3..0.7 -> 1 - contrast .. 1
+    patches = new_node(nt, "ShaderNodeMapRange")  # noise 0.3..0.7 -> 1 - contrast .. 1
     patches.location = (-300, -450)
     patches.clamp = True
     patches.inputs["From Min"].default_value = 0.3
@@ -142,7 +151,7 @@ def _foam_texture(nt, amount, sea_size):
     patches.inputs["To Min"].default_value = 1.0 - FOAM_TEXTURE_CONTRAST
     patches.inputs["To Max"].default_value = 1.0
     _link(nt, noise.outputs["Fac"], patches.inputs["Value"])
-    textured = nt.nodes.new("ShaderNodeMath")
+    textured = new_node(nt, "ShaderNodeMath")
     textured.operation = "MULTIPLY"
     textured.location = (-100, -350)
     _link(nt, amount, input_socket(textured, "Value"))
@@ -154,15 +163,15 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     """A new sea material; ``sun`` (a sun light object) drives the highlight when given."""
     sea = sea or SeaParams()
     shading = {**defaults(SHADING_SPECS), **(shading or {})}
-    mat = bpy.data.materials.new(name)
+    mat = compat.new_material(name)
     nt = mat.node_tree
     nt.nodes.clear()
-    group = nt.nodes.new("ShaderNodeGroup")
+    group = new_node(nt, "ShaderNodeGroup")
     group.node_tree = surface.ensure()
     group.name = group.label = GROUP_NODE
     group.location = (400, 0)
     for i, (engine, out_name) in enumerate(OUTPUTS.items()):
-        out = nt.nodes.new("ShaderNodeOutputMaterial")
+        out = new_node(nt, "ShaderNodeOutputMaterial")
         out.name = out.label = out_name
         out.target = engine
         out.location = (700, -200 * i)
@@ -170,32 +179,32 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     # EEVEE: the sea is one interface, not a closed object; its automatic thickness models a
     # second (exit) interface and applied the water's transmittance twice (measured: the floor
     # at 1 m came out exp(-2 a) instead of Cycles' exp(-a)). A thickness of 0 makes it thin.
-    thin = nt.nodes.new("ShaderNodeValue")
+    thin = new_node(nt, "ShaderNodeValue")
     thin.name = thin.label = "SeaWater Thin Interface"
     thin.outputs[0].default_value = 0.0
     thin.location = (500, -350)
     _link(nt, thin.outputs[0], nt.nodes[OUTPUTS["EEVEE"]].inputs["Thickness"])
 
-    foam = nt.nodes.new("ShaderNodeAttribute")
+    foam = new_node(nt, "ShaderNodeAttribute")
     foam.attribute_name = node_groups.sea.ATTR_FOAM
     foam.location = (-200, -300)
     _link(nt, _foam_texture(nt, foam.outputs["Fac"], sea.size), group.inputs["Foam Amount"])
 
     # Detail normals: two layers of the tileable map scrolled along the wind at the phase
     # speed of the map's longest wave, at two scales, averaged before decoding.
-    uv = nt.nodes.new("ShaderNodeUVMap")
+    uv = new_node(nt, "ShaderNodeUVMap")
     uv.uv_map = node_groups.sea.UV_MAP
     uv.location = (-900, 200)
     img = detail_image(sea, shading)
     tiles = sea.size / shading["detail_tile"]
     speed = float(W.phase_speed(2.0 * np.pi / sea.shortest_geometry_wavelength, sea.depth))
     wind = math.radians(sea.wind_direction)
-    mix = nt.nodes.new("ShaderNodeMix")
+    mix = new_node(nt, "ShaderNodeMix")
     mix.data_type = "RGBA"
     input_socket(mix, "Factor_Float").default_value = 0.5
     mix.location = (-200, 200)
     for i, (scale, rate) in enumerate(((1.0, 1.0), (1.618, 0.786))):
-        mapping = nt.nodes.new("ShaderNodeMapping")
+        mapping = new_node(nt, "ShaderNodeMapping")
         mapping.name = f"Detail Layer {i}"
         mapping.location = (-700, 300 - 300 * i)
         mapping.inputs["Scale"].default_value = (tiles * scale, tiles * scale, 1.0)
@@ -204,14 +213,14 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
         uv_rate = speed * rate / shading["detail_tile"] * scale
         for axis, comp in ((0, math.cos(wind)), (1, math.sin(wind))):
             _time_driver(mapping.inputs["Location"], axis, -uv_rate * comp, scene or bpy.context.scene)
-        tex = nt.nodes.new("ShaderNodeTexImage")
+        tex = new_node(nt, "ShaderNodeTexImage")
         tex.image = img
         tex.interpolation = "Linear"
         tex.extension = "REPEAT"
         tex.location = (-450, 300 - 300 * i)
         _link(nt, mapping.outputs["Vector"], tex.inputs["Vector"])
         _link(nt, tex.outputs["Color"], input_socket(mix, "A_Color" if i == 0 else "B_Color"))
-    nmap = nt.nodes.new("ShaderNodeNormalMap")
+    nmap = new_node(nt, "ShaderNodeNormalMap")
     nmap.name = "Detail Normal Map"
     nmap.space = "TANGENT"
     nmap.uv_map = node_groups.sea.UV_MAP
@@ -222,7 +231,7 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     apply_shading(mat, shading)
     # Cycles: the highlight is emission, but the sea must not become a mesh light of a million
     # triangles (that doubled the render time); it shows the emission without sampling it.
-    mat.cycles.emission_sampling = "NONE"
+    mat.cycles.emission_sampling = "NONE"  # pyright: ignore[reportAttributeAccessIssue]  Cycles registers .cycles at run time
     # EEVEE: ray-traced refraction through the surface, like Cycles' refraction rays.
     mat.surface_render_method = "DITHERED"
     mat.use_raytrace_refraction = True

@@ -1,12 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """A UV sphere shaded with the sphere-disc normal map (the paper's Figures 3 and 4)."""
+
 from __future__ import annotations
 
 import bmesh
 import bpy
 
 from ..core.normalmap import TexGenSphereNormalMap
-from . import images
+from . import compat, images
+from .node_build import new_node
 
 SEGMENTS, RINGS = 128, 64
 
@@ -28,18 +30,18 @@ def uv_sphere_mesh(name, radius=1.0):
 
 def normal_map_material(name, image, color=(0.8, 0.8, 0.8)):
     """Principled BSDF whose normal comes from ``image`` through a tangent-space Normal Map."""
-    mat = bpy.data.materials.new(name)
+    mat = compat.new_material(name)
     nt = mat.node_tree
-    bsdf = nt.nodes.get("Principled BSDF") or nt.nodes.new("ShaderNodeBsdfPrincipled")
+    bsdf = nt.nodes.get("Principled BSDF") or new_node(nt, "ShaderNodeBsdfPrincipled")
     bsdf.inputs["Base Color"].default_value = (*color, 1.0)
     bsdf.inputs["Roughness"].default_value = 0.35
-    uv = nt.nodes.new("ShaderNodeUVMap")
+    uv = new_node(nt, "ShaderNodeUVMap")
     uv.uv_map = "UVMap"
-    tex = nt.nodes.new("ShaderNodeTexImage")
+    tex = new_node(nt, "ShaderNodeTexImage")
     tex.name = "Normal Map Image"
     tex.image = image
     tex.interpolation = "Closest"  # keep the disc edges crisp, as the texels say
-    nmap = nt.nodes.new("ShaderNodeNormalMap")
+    nmap = new_node(nt, "ShaderNodeNormalMap")
     nmap.name = "Normal Map"
     nmap.space = "TANGENT"
     nmap.uv_map = "UVMap"

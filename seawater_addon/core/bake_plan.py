@@ -4,6 +4,7 @@
 A Geometry Nodes bake stores the topology once (it is shared between frames) and, per frame,
 what moves: positions and the three float attributes the shader reads.
 """
+
 from __future__ import annotations
 
 from dataclasses import asdict
@@ -33,9 +34,7 @@ def check_bake(resolution: int, first: int, last: int, target: str, free_bytes: 
             f".blend), frames {first}-{last} need about {_bytes(need)}; bake to disk or bake fewer frames"
         )
     if target == "DISK" and free_bytes is not None and need > free_bytes:
-        raise ParameterError(
-            f"directory: expected {_bytes(need)} free for the bake, the disk has {_bytes(free_bytes)}"
-        )
+        raise ParameterError(f"directory: expected {_bytes(need)} free for the bake, the disk has {_bytes(free_bytes)}")
     return need
 
 

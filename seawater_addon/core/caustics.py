@@ -13,9 +13,11 @@ floor and is splatted bilinearly (wrapping at the tile's edges). The image holds
 relative to the sun's irradiance on a horizontal plane, E L_z: a flat sea gives the constant
 1 - F(L_z), and the mean of any sea equals the transmitted fraction of the flux.
 """
+
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import DTypeLike
 
 from ..nodes import node_groups
 from .params import ParameterError
@@ -25,8 +27,17 @@ optics = node_groups.optics
 _FIELDS = ("dx", "dy", "height", "gx", "gy", "jxx", "jyy", "jxy")
 
 
-def caustics(waves: WaveSet, tile: float, t: float, sun_dir, depth: float, size: int = 512,
-             chop: float = 0.0, ior: float = 1.333, oversample: int = 1):
+def caustics(
+    waves: WaveSet,
+    tile: float,
+    t: float,
+    sun_dir,
+    depth: float,
+    size: int = 512,
+    chop: float = 0.0,
+    ior: float = 1.333,
+    oversample: int = 1,
+):
     """Floor intensity (size, size) float32 for one time, rows along +y from y = -tile/2.
 
     ``sun_dir`` points towards the sun (z > 0). ``oversample`` surface samples per texel and axis.
@@ -67,7 +78,7 @@ def caustics(waves: WaveSet, tile: float, t: float, sun_dir, depth: float, size:
     return intensity.reshape(size, size).astype(np.float32)
 
 
-def _surface(waves: WaveSet, tile, t, chop, n, dtype=np.float64):
+def _surface(waves: WaveSet, tile, t, chop, n, dtype: DTypeLike = np.float64):
     """Displaced points P and area vectors A (per unit rest area) on an n x n open lattice."""
     xs = -tile / 2 + (np.arange(n) + 0.5) * tile / n  # the tile's period, no duplicated edge
     f = evaluate_grid_interleaved(waves, xs, xs, t, chop, _FIELDS, dtype)

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Frame ranges, farm chunks and output names for batch renders (pure Python)."""
+
 from __future__ import annotations
 
 import re
@@ -64,7 +65,7 @@ def frames_bytes(width: int, height: int, fmt: str, n_frames: int, passes: bool 
     return n_frames * (width * height * per_pixel + 64 * 1024)  # + headers and metadata
 
 
-def check_free_space(free: int, need: int, where: str) -> None:
+def check_free_space(free: int, need: int, where) -> None:
     if free < need:
         raise ParameterError(
             f"--out: {where} has {free / 2**20:.1f} MiB free; the frames to render need up to {need / 2**20:.1f} MiB"

@@ -6,6 +6,7 @@ z along the surface normal, encoded as n * 0.5 + 0.5. Images are arrays of shape
 (height, width, 3) in file order: row 0 is the top of the image, i.e. v = 1.
 Pure numpy: no bpy.
 """
+
 from __future__ import annotations
 
 import math
@@ -13,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .numerics import trapezoid
 from .params import ParameterError, Spec, spec_table
 
 IMAGE_SIZE_MAX = 16384
@@ -148,8 +150,9 @@ class TexGenSphereNormalMap:
         dphi = 2.0 * np.pi * (cu - u)
         sd, cd = np.sin(dphi).astype(np.float32), np.cos(dphi).astype(np.float32)
         th, thc = np.pi * v, np.pi * cv
-        st, ct, stc, ctc = (np.asarray(a, np.float32)[:, None] for a in
-                            (np.sin(th), np.cos(th), np.sin(thc), np.cos(thc)))
+        st, ct, stc, ctc = (
+            np.asarray(a, np.float32)[:, None] for a in (np.sin(th), np.cos(th), np.sin(thc), np.cos(thc))
+        )
         out = np.empty((r1 - r0, width, 3), np.float32)
         np.multiply(stc, sd, out=out[..., 0])
         np.multiply(stc * ct, cd, out=out[..., 1])
@@ -188,7 +191,7 @@ def detail_normal_map(size_px, tile_m, spectrum_fn, k_min, wind_dir_rad, spreadi
     S = spectrum_fn(omega) * W.group_velocity(kk, depth)
     theta = np.arctan2(ky, kx) - wind_dir_rad
     D = np.cos(theta / 2.0) ** (2.0 * spreading)
-    D /= np.trapz(np.cos(np.linspace(-np.pi, np.pi, 2049) / 2.0) ** (2.0 * spreading), dx=2 * np.pi / 2048)
+    D /= trapezoid(np.cos(np.linspace(-np.pi, np.pi, 2049) / 2.0) ** (2.0 * spreading), dx=2 * np.pi / 2048)
     var = np.where(k >= k_min, S * D / kk * dk * dk, 0.0)
     # Unit complex Gaussians times sqrt(var): the real part then has variance var / 2 per
     # cell, the variance of one sinusoid of amplitude sqrt(var).

@@ -4,10 +4,12 @@
 The scene-file loader, the Blender properties (their min/max and descriptions) and the
 validation errors all read these tables, so a range is stated once.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields, make_dataclass
+from typing import Any
 
 GRID_RESOLUTION_MAX = 2048  # vertices per side: 4.2M vertices, the top of the paper's Figure 9
 WAVES_MAX = 256
@@ -43,7 +45,7 @@ class Spec:
             parts.append(f"<= {self.hi:g}")
         return name + (" " + " and ".join(parts) if parts else "")
 
-    def check(self, value, where: str = ""):
+    def check(self, value: Any, where: str = "") -> Any:
         """Return ``value`` converted to this kind, or raise ParameterError naming it."""
         label = f"{where}{self.name}"
         ok_types = {float: (int, float), int: (int,), bool: (bool,), str: (str,), tuple: (list, tuple)}[self.kind]
@@ -52,11 +54,12 @@ class Spec:
         if not isinstance(value, ok_types):
             raise ParameterError(f"{label}: expected {self.describe()}, got {type(value).__name__} {value!r}")
         if self.kind is tuple:
-            if len(value) != self.length or not all(
-                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value
+            items: Any = value  # a list or tuple, checked above
+            if len(items) != self.length or not all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in items
             ):
                 raise ParameterError(f"{label}: expected {self.describe()}, got {value!r}")
-            return tuple(float(v) for v in value)
+            return tuple(float(v) for v in items)
         if self.choices:
             if value not in self.choices:
                 raise ParameterError(f"{label}: expected {self.describe()}, got {value!r}")
@@ -111,6 +114,13 @@ SEA = spec_table(SEA_SPECS)
 class _SeaChecks:
     """Cross-field checks and loading shared by the generated SeaParams dataclass."""
 
+    # Fields of the generated dataclass that the checks read, declared for the type checker.
+    size: float
+    resolution: int
+    min_wavelength: float
+    max_wavelength: float
+    tile: bool
+
     @property
     def nyquist_wavelength(self):
         """The shortest wave the grid can hold: two grid spacings."""
@@ -122,7 +132,7 @@ class _SeaChecks:
         return max(self.min_wavelength, self.nyquist_wavelength)
 
     def __post_init__(self):
-        for f in fields(self):
+        for f in fields(self):  # pyright: ignore[reportArgumentType]  self is the generated dataclass
             SEA[f.name].check(getattr(self, f.name))
         if self.min_wavelength >= self.max_wavelength:
             raise ParameterError(
@@ -191,8 +201,6 @@ def available_memory():
 
 def defaults(specs):
     return {s.name: s.default for s in specs}
-
-
 
 
 SHADING_SPECS = (

@@ -8,6 +8,7 @@ only the storm's is a hand-set guess for stirred-up water.
 The water presets (clear_ocean, coastal, tropical_shallows) differ in that organic matter.
 A scene file names one with a top-level ``preset = "storm"``; its own keys then override.
 """
+
 from __future__ import annotations
 
 import math
@@ -25,7 +26,10 @@ CDOM_440 = {"clear_ocean": 0.01, "tropical_shallows": 0.03, "coastal": 0.3}
 def water_absorption(cdom_440: float):
     """Absorption coefficients (R, G, B) per metre of water with ``cdom_440`` 1/m of dissolved
     organic matter at 440 nm."""
-    return tuple(round(a_w + cdom_440 * math.exp(-CDOM_SLOPE * (nm - 440.0)), 4) for a_w, nm in zip(PURE_WATER, RGB_NM))
+    return tuple(
+        round(a_w + cdom_440 * math.exp(-CDOM_SLOPE * (nm - 440.0)), 4)
+        for a_w, nm in zip(PURE_WATER, RGB_NM, strict=True)
+    )
 
 
 OCEAN = water_absorption(CDOM_440["clear_ocean"])
@@ -33,27 +37,53 @@ OCEAN = water_absorption(CDOM_440["clear_ocean"])
 PRESETS = {
     "calm": {
         "description": "Glassy calm: light air (Beaufort 1), long swell only",
-        "sea": {"spectrum": "PIERSON_MOSKOWITZ", "wind_speed": 2.0, "fetch": 20_000.0, "choppiness": 0.0,
-                "waves": 12, "max_wavelength": 60.0},
+        "sea": {
+            "spectrum": "PIERSON_MOSKOWITZ",
+            "wind_speed": 2.0,
+            "fetch": 20_000.0,
+            "choppiness": 0.0,
+            "waves": 12,
+            "max_wavelength": 60.0,
+        },
         "shading": {"roughness": 0.06, "water_color": (0.01, 0.04, 0.06), "absorption": OCEAN},
     },
     "moderate": {
         "description": "Moderate breeze (Beaufort 4, 7 m/s), fetch-limited JONSWAP sea",
-        "sea": {"spectrum": "JONSWAP", "wind_speed": 7.0, "fetch": 100_000.0, "choppiness": 0.7, "waves": 24,
-                "max_wavelength": 150.0},
+        "sea": {
+            "spectrum": "JONSWAP",
+            "wind_speed": 7.0,
+            "fetch": 100_000.0,
+            "choppiness": 0.7,
+            "waves": 24,
+            "max_wavelength": 150.0,
+        },
         "shading": {"roughness": 0.15, "water_color": (0.01, 0.05, 0.07), "absorption": OCEAN},
     },
     "storm": {
         "description": "Gale (Beaufort 8, 19 m/s): fully developed sea, steep crests and foam",
-        "sea": {"spectrum": "PIERSON_MOSKOWITZ", "wind_speed": 19.0, "fetch": 500_000.0, "choppiness": 1.8,
-                "waves": 48, "max_wavelength": 400.0, "foam_threshold": 0.5,
-                "foam_fade": 2.0, "foam_history": 4},
+        "sea": {
+            "spectrum": "PIERSON_MOSKOWITZ",
+            "wind_speed": 19.0,
+            "fetch": 500_000.0,
+            "choppiness": 1.8,
+            "waves": 48,
+            "max_wavelength": 400.0,
+            "foam_threshold": 0.5,
+            "foam_fade": 2.0,
+            "foam_history": 4,
+        },
         "shading": {"roughness": 0.3, "water_color": (0.015, 0.04, 0.045), "absorption": (0.5, 0.1, 0.06)},
     },
     "sunset": {
         "description": "A gentle sea under a low sun: long glitter path, warm light",
-        "sea": {"spectrum": "JONSWAP", "wind_speed": 4.0, "fetch": 50_000.0, "choppiness": 0.4, "waves": 24,
-                "max_wavelength": 100.0},
+        "sea": {
+            "spectrum": "JONSWAP",
+            "wind_speed": 4.0,
+            "fetch": 50_000.0,
+            "choppiness": 0.4,
+            "waves": 24,
+            "max_wavelength": 100.0,
+        },
         "shading": {"roughness": 0.12, "water_color": (0.008, 0.025, 0.04), "absorption": OCEAN},
     },
     "clear_ocean": {
@@ -68,10 +98,20 @@ PRESETS = {
     },
     "tropical_shallows": {
         "description": "Clear water a few metres over sand: short fetch, finite depth",
-        "sea": {"spectrum": "JONSWAP", "wind_speed": 4.0, "fetch": 5_000.0, "depth": 3.0, "choppiness": 0.3,
-                "waves": 24, "max_wavelength": 40.0},
-        "shading": {"roughness": 0.1, "water_color": (0.02, 0.09, 0.09),
-                    "absorption": water_absorption(CDOM_440["tropical_shallows"])},
+        "sea": {
+            "spectrum": "JONSWAP",
+            "wind_speed": 4.0,
+            "fetch": 5_000.0,
+            "depth": 3.0,
+            "choppiness": 0.3,
+            "waves": 24,
+            "max_wavelength": 40.0,
+        },
+        "shading": {
+            "roughness": 0.1,
+            "water_color": (0.02, 0.09, 0.09),
+            "absorption": water_absorption(CDOM_440["tropical_shallows"]),
+        },
     },
 }
 

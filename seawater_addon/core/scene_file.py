@@ -4,6 +4,7 @@
 Every key is checked against a table; an unknown key or a wrong type is an error that
 names the file, the key and what was expected. Pure Python: no bpy.
 """
+
 from __future__ import annotations
 
 import tomllib
@@ -11,8 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .normalmap import NORMAL_MAP_SPECS
-from .presets import preset
 from .params import ParameterError, SeaParams, Spec, check_shading, defaults, spec_table
+from .presets import preset
 
 ENGINES = ("EEVEE", "CYCLES")
 FORMATS = ("PNG", "EXR")
@@ -33,7 +34,9 @@ SECTIONS = {
     ),
     "sky": (
         Spec("type", str, "PHYSICAL", choices=("PHYSICAL", "COLOR"), doc="Physical sky or a flat colour"),
-        Spec("strength", float, 0.05, 0.0, 1e4, doc="Sky brightness (0.05 balances a physical sky against a 4 W/m^2 sun)"),
+        Spec(
+            "strength", float, 0.05, 0.0, 1e4, doc="Sky brightness (0.05 balances a physical sky against a 4 W/m^2 sun)"
+        ),
         Spec("color", tuple, (0.4, 0.55, 0.8), length=3, doc="Sky colour when type = COLOR"),
         Spec("air_density", float, 1.0, 0.0, 10.0, doc="Physical sky: air density"),
         Spec("aerosol_density", float, 1.0, 0.0, 10.0, doc="Physical sky: aerosols (haze)"),
@@ -136,8 +139,20 @@ def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
         if "floor_depth" in shading_raw:
             raise ParameterError(f"{path}: [shading] floor_depth: set by [floor] depth when the floor is enabled")
         shading["floor_depth"] = sec["floor"]["depth"]
-    return SceneSpec(path, name, desc, sec["camera"], sec["sun"], sec["sky"], sec["render"], sec["sphere"],
-                     sec["floor"], sea, extra["enabled"], shading)
+    return SceneSpec(
+        path,
+        name,
+        desc,
+        sec["camera"],
+        sec["sun"],
+        sec["sky"],
+        sec["render"],
+        sec["sphere"],
+        sec["floor"],
+        sea,
+        extra["enabled"],
+        shading,
+    )
 
 
 def load_scene(path) -> SceneSpec:
@@ -156,23 +171,33 @@ def load_scene(path) -> SceneSpec:
     return parse_scene(data, str(path))
 
 
-
-
 def reference_markdown() -> str:
     """docs/scene-files.md: every table and key with its type, range and default."""
     from .params import SEA_SPECS, SHADING_SPECS
     from .presets import PRESETS
 
-    tables = [("camera", SECTIONS["camera"]), ("sun", SECTIONS["sun"]), ("sky", SECTIONS["sky"]),
-              ("sea", SEA_EXTRA + SEA_SPECS), ("shading", SHADING_SPECS), ("floor", SECTIONS["floor"]),
-              ("sphere", SECTIONS["sphere"]), ("render", SECTIONS["render"])]
-    out = ["# Scene files", "",
-           "Scene files are TOML. Top-level keys: `name` (the output prefix; default: the file's stem), "
-           "`description`, `preset` (one of " + ", ".join(f"`{p}`" for p in PRESETS) + ": sea and shading "
-           "values that the file's own keys override), and the tables below. Every key is optional; an unknown key or a value of the "
-           "wrong type or range is an error naming the file, the table, the key and what was expected.", "",
-           "This page is generated from the parameter tables (`seawater_addon/core/params.py`, "
-           "`seawater_addon/core/scene_file.py`); a test keeps it current.", ""]
+    tables = [
+        ("camera", SECTIONS["camera"]),
+        ("sun", SECTIONS["sun"]),
+        ("sky", SECTIONS["sky"]),
+        ("sea", SEA_EXTRA + SEA_SPECS),
+        ("shading", SHADING_SPECS),
+        ("floor", SECTIONS["floor"]),
+        ("sphere", SECTIONS["sphere"]),
+        ("render", SECTIONS["render"]),
+    ]
+    out = [
+        "# Scene files",
+        "",
+        "Scene files are TOML. Top-level keys: `name` (the output prefix; default: the file's stem), "
+        "`description`, `preset` (one of " + ", ".join(f"`{p}`" for p in PRESETS) + ": sea and shading "
+        "values that the file's own keys override), and the tables below. Every key is optional; an unknown key or "
+        "a value of the wrong type or range is an error naming the file, the table, the key and what was expected.",
+        "",
+        "This page is generated from the parameter tables (`seawater_addon/core/params.py`, "
+        "`seawater_addon/core/scene_file.py`); a test keeps it current.",
+        "",
+    ]
     for name, specs in tables:
         out += [f"## [{name}]", "", "| key | type and range | default | meaning |", "|---|---|---|---|"]
         for s in specs:

@@ -6,13 +6,16 @@ frequency spectra S(omega) in m^2 s, so the variance of the surface is m0 = int 
 the significant wave height is Hs = 4 sqrt(m0) (the spectral definition H_m0; see e.g.
 Holthuijsen, "Waves in Oceanic and Coastal Waters", 2007, section 4.2).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import DTypeLike
 
 from ..nodes import node_groups
+from .numerics import trapezoid
 from .params import SeaParams
 
 waves_formula = node_groups.waves
@@ -82,10 +85,7 @@ def jonswap(omega, wind_speed, fetch, gamma=3.3, sigma=0.0):
         return np.zeros_like(omega)
     alpha = 0.076 * (wind_speed**2 / (fetch * G)) ** 0.22
     wp = 22.0 * (G * G / (wind_speed * fetch)) ** (1.0 / 3.0)
-    if sigma > 0:
-        sig = np.full_like(omega, sigma)
-    else:
-        sig = np.where(omega <= wp, 0.07, 0.09)
+    sig = np.full_like(omega, sigma) if sigma > 0 else np.where(omega <= wp, 0.07, 0.09)
     r = np.exp(-((omega - wp) ** 2) / (2.0 * sig**2 * wp**2))
     return alpha * G**2 / omega**5 * np.exp(-1.25 * (wp / omega) ** 4) * gamma**r
 
@@ -115,10 +115,10 @@ def spectrum(params: SeaParams, omega):
 
 def spectral_hs(params: SeaParams, w_lo=None, w_hi=None, n=4096):
     """Hs = 4 sqrt(m0) of the spectrum between two frequencies (the sea's band by default)."""
-    if w_lo is None:
+    if w_lo is None or w_hi is None:
         w_lo, w_hi = band(params)
     w = np.geomspace(w_lo, w_hi, n)
-    m0 = np.trapz(spectrum(params, w), w)
+    m0 = trapezoid(spectrum(params, w), w)
     return 4.0 * np.sqrt(m0)
 
 
@@ -195,7 +195,7 @@ def make_waves(params: SeaParams) -> WaveSet:
     energy = np.empty(K)
     for i in range(K):  # K <= 256 bands, each a small quadrature: not a per-vertex loop
         w = np.linspace(edges[i], edges[i + 1], 33)
-        energy[i] = np.trapz(spectrum(params, w), w)
+        energy[i] = trapezoid(spectrum(params, w), w)
     amplitude = np.sqrt(2.0 * np.maximum(energy, 0.0))
     omega = np.exp(np.log(edges[:-1]) + rng.random(K) * np.diff(np.log(edges)))
     theta = _direction_samples(rng, K, params.spreading, np.radians(params.wind_direction))
@@ -252,7 +252,7 @@ def evaluate_points(waves: WaveSet, x, y, t, chop=0.0, chunk=65536):
     for s in range(0, len(x), chunk):
         xs, ys = x[s : s + chunk, None], y[s : s + chunk, None]
         terms = waves_formula.wave_terms(xs, ys, t, *cols, chop)
-        for f, term in zip(FIELDS, terms):
+        for f, term in zip(FIELDS, terms, strict=True):
             out[f][s : s + chunk] = np.sum(term, axis=1)
     return out
 
@@ -308,8 +308,9 @@ def _symmetric(xs):
     return len(xs) > 2 and np.allclose(xs, -xs[::-1], rtol=0.0, atol=1e-9 * max(1.0, abs(xs[0])))
 
 
-def evaluate_grid_interleaved(waves: WaveSet, xs, ys, t, chop=0.0, fields=FIELDS, dtype=np.float64,
-                              planar=False):
+def evaluate_grid_interleaved(
+    waves: WaveSet, xs, ys, t, chop=0.0, fields=FIELDS, dtype: DTypeLike = np.float64, planar=False
+):
     """The fast path on a regular grid: every field from matrix products.
 
     With a = kx x_i and b = ky y_j + phase - omega t,
@@ -354,7 +355,7 @@ def evaluate_grid_interleaved(waves: WaveSet, xs, ys, t, chop=0.0, fields=FIELDS
     return out.reshape(shape)
 
 
-def evaluate_grid(waves: WaveSet, xs, ys, t, chop=0.0, dtype=np.float64, fields=FIELDS):
+def evaluate_grid(waves: WaveSet, xs, ys, t, chop=0.0, dtype: DTypeLike = np.float64, fields=FIELDS):
     """Fields on a regular grid as a dict of (Nx, Ny) arrays (see evaluate_grid_interleaved)."""
     out = evaluate_grid_interleaved(waves, xs, ys, t, chop, fields, dtype)
     return {f: out[:, :, c] for c, f in enumerate(fields)}
@@ -386,7 +387,7 @@ def jacobian(f):
 JACOBIAN_FIELDS = ("jxx", "jyy", "jxy")
 
 
-def foam_grid(waves: WaveSet, xs, ys, t, params, dtype=np.float64):
+def foam_grid(waves: WaveSet, xs, ys, t, params, dtype: DTypeLike = np.float64):
     """Foam on a regular grid at time t, remembering breaking crests for ``params.foam_fade`` s
     (the same formulas as the node tree: node_groups.waves.foam_*)."""
     wf = waves_formula
@@ -436,4 +437,6 @@ def height_at(waves: WaveSet, x, y, t, chop=0.0, iterations=12):
 
 def as_stored(waves: WaveSet) -> WaveSet:
     """The wave set as the sea object stores it (float32 attributes), back in float64."""
-    return WaveSet(*(np.asarray(getattr(waves, c), np.float32).astype(np.float64) for c in WaveSet.__dataclass_fields__))
+    return WaveSet(
+        *(np.asarray(getattr(waves, c), np.float32).astype(np.float64) for c in WaveSet.__dataclass_fields__)
+    )

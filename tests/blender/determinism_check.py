@@ -1,5 +1,6 @@
 """Fresh process: build a scene from a scene file and print SHA-256 digests of what it produced:
 the evaluated sea mesh and its foam, the detail and sphere normal maps, and a tiny Cycles render."""
+
 import hashlib
 import json
 import sys

@@ -3,6 +3,7 @@
 BLENDER_USER_RESOURCES must point at a temporary folder before bpy is imported, so this runs
 as its own interpreter (see test_extension_install.py). Prints one JSON line of findings.
 """
+
 import json
 import sys
 
@@ -23,8 +24,15 @@ def snapshot():
         "classes": sorted(c for c in dir(bpy.types) if c.startswith("SEAWATER_")),
         "object_prop": _pointer(bpy.types.Object),
         "scene_prop": _pointer(bpy.types.Scene),
-        "handlers": sum(len(h) for h in (bpy.app.handlers.frame_change_post, bpy.app.handlers.load_post,
-                                        bpy.app.handlers.depsgraph_update_post, bpy.app.handlers.save_pre)),
+        "handlers": sum(
+            len(h)
+            for h in (
+                bpy.app.handlers.frame_change_post,
+                bpy.app.handlers.load_post,
+                bpy.app.handlers.depsgraph_update_post,
+                bpy.app.handlers.save_pre,
+            )
+        ),
         "timers": bpy.app.timers.is_registered,
     }
 

@@ -1,4 +1,5 @@
 """Fresh process: render a 250-frame animation and report resident memory at frames 10 and 250."""
+
 import json
 import re
 import sys
@@ -14,10 +15,14 @@ def rss_mib():
 
 
 out = Path(sys.argv[1])
-spec = parse_scene({"sea": {"resolution": 48, "waves": 8, "choppiness": 0.5},
-                    "floor": {"enabled": True, "depth": 3.0, "caustics": True, "caustics_size": 32},
-                    "render": {"engine": "CYCLES", "resolution": [24, 16], "samples": 1,
-                               "frame_start": 1, "frame_end": 250}}, "memory.toml")
+spec = parse_scene(
+    {
+        "sea": {"resolution": 48, "waves": 8, "choppiness": 0.5},
+        "floor": {"enabled": True, "depth": 3.0, "caustics": True, "caustics_size": 32},
+        "render": {"engine": "CYCLES", "resolution": [24, 16], "samples": 1, "frame_start": 1, "frame_end": 250},
+    },
+    "memory.toml",
+)
 session.start()
 scene = scene_build.build_scene(spec)
 session.make_current(scene)

@@ -1,18 +1,18 @@
 """Fresh process: save a sea whose node groups look like an older version, reopen it with the
 add-on registered, and report whether the groups were rebuilt and the sea evaluates."""
+
 import json
 import sys
 
 import bpy
 import numpy as np
 
-import seawater_addon
-from seawater_addon.blender import sea_object, shading
+from seawater_addon.blender import sea_object, session, shading
 from seawater_addon.core.params import SeaParams
 from seawater_addon.nodes import node_groups
 
 path = sys.argv[1]
-seawater_addon.register()
+session.start()
 scene = bpy.context.scene
 obj = sea_object.create_sea(scene.collection, SeaParams(resolution=16, waves=4), material=shading.sea_material())
 want = sea_object.evaluated_positions(obj).tolist()
@@ -25,8 +25,10 @@ bpy.ops.wm.save_as_mainfile(filepath=path)
 bpy.ops.wm.open_mainfile(filepath=path)  # load_post migrates
 obj = bpy.data.objects[obj_name]
 out = {
-    "versions": [bpy.data.node_groups[n].get(node_groups.groups.VERSION_KEY) for n in
-                 (node_groups.sea.NAME, node_groups.surface.NAME)],
+    "versions": [
+        bpy.data.node_groups[n].get(node_groups.groups.VERSION_KEY)
+        for n in (node_groups.sea.NAME, node_groups.surface.NAME)
+    ],
     "groups": sorted(g.name for g in bpy.data.node_groups if g.name.startswith("SeaWater")),
     "max_error": float(np.max(np.abs(np.array(sea_object.evaluated_positions(obj)) - np.array(want)))),
     "material_uses_group": shading.surface_node(obj.active_material).node_tree.name,

@@ -1,4 +1,5 @@
 """Run in a fresh process without the add-on: open a saved .blend and render it with Cycles."""
+
 import sys
 
 import bpy

@@ -1,5 +1,6 @@
 """Baking a sea: the baked surface is the live one, it plays from a saved file, and a
 bake that cannot be kept is refused before anything is written."""
+
 import bpy
 import numpy as np
 import pytest
@@ -54,7 +55,7 @@ def test_a_packed_bake_plays_from_the_saved_file(scene, sea, tmp_path):
     assert size < bake_plan.bake_bytes(24, 6) + 2 * 2**20  # the estimate bounds the bake (+ the file)
     bpy.ops.seawater.free_bake()
     # the file's copy of the sea, appended: its bake comes with it, packed in the modifier
-    with bpy.data.libraries.load(str(path)) as (src, dst):
+    with bpy.data.libraries.load(str(path)) as (_src, dst):
         dst.objects = [sea.name]
     copy = dst.objects[0]
     scene.collection.objects.link(copy)
@@ -67,12 +68,12 @@ def test_a_packed_bake_plays_from_the_saved_file(scene, sea, tmp_path):
 
 def test_bakes_that_cannot_be_kept_are_refused(scene, sea):
     scene.frame_end = 200_000  # 24^2 vertices x 200k frames: ~2.6 GiB
-    with pytest.raises(RuntimeError, match="target: expected a packed bake under 2.0 GiB"):
+    with pytest.raises(RuntimeError, match=r"target: expected a packed bake under 2.0 GiB"):
         bpy.ops.seawater.bake_sea()
     assert not sea_bake.is_baked(sea)
-    with pytest.raises(ParameterError, match="directory: expected .* free"):
+    with pytest.raises(ParameterError, match=r"directory: expected .* free"):
         bake_plan.check_bake(1024, 1, 250, "DISK", free_bytes=2**20)
-    with pytest.raises(ParameterError, match="frame range: expected first <= last"):
+    with pytest.raises(ParameterError, match=r"frame range: expected first <= last"):
         bake_plan.check_bake(64, 10, 5, "PACKED")
 
 
@@ -91,6 +92,6 @@ def test_a_disk_bake_writes_into_the_chosen_folder_and_plays_the_live_sea(scene,
 
 def test_a_disk_bake_of_an_unsaved_file_needs_a_folder(scene, sea):
     assert not bpy.data.filepath
-    with pytest.raises(RuntimeError, match="directory: expected a folder for the bake"):
+    with pytest.raises(RuntimeError, match=r"directory: expected a folder for the bake"):
         bpy.ops.seawater.bake_sea(target="DISK")
     assert not sea_bake.is_baked(sea)

@@ -1,4 +1,5 @@
 """Batch faults: a failing frame keeps the others and leaves no partial file."""
+
 import pytest
 
 from seawater_addon.blender import batch

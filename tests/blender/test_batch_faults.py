@@ -1,4 +1,5 @@
 """Batch faults a farm meets: a render killed and restarted, an unwritable or full output folder."""
+
 import os
 import signal
 import subprocess
@@ -13,8 +14,7 @@ from seawater_addon.blender import images
 
 pytestmark = pytest.mark.slow
 
-TINY = ('[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "CYCLES"\nresolution = [96, 54]\n'
-        "samples = {samples}\n")
+TINY = '[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "CYCLES"\nresolution = [96, 54]\nsamples = {samples}\n'
 
 
 def finished_frames(out):
@@ -30,6 +30,7 @@ def test_a_killed_render_resumes_and_leaves_no_half_frame(root, tmp_path, reliab
     proc = subprocess.Popen(cmd, cwd=root, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 300
     while time.monotonic() < deadline and not (out.is_dir() and finished_frames(out)):
+        assert proc.poll() is None, f"the render exited with {proc.returncode} before its first frame"
         time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)  # what a farm's "kill task" does: no cleanup runs
     proc.wait(timeout=30)
@@ -78,4 +79,3 @@ def test_a_full_disk_is_refused_before_rendering(root, tmp_path, monkeypatch, ca
     with pytest.raises(SystemExit, match="7"):  # got past every check to the point where Blender starts
         cli.main(["render", str(scene), "--frames", "1-10", "--out", str(tmp_path / "o")])
     reliability("full output disks refused before rendering (free space stubbed)", 2)
-

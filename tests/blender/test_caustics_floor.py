@@ -1,4 +1,5 @@
 """Caustics on the floor of a built scene: energy, motion, and the sun's direction."""
+
 import json
 
 import bpy
@@ -13,10 +14,14 @@ from seawater_addon.core.scene_file import parse_scene
 
 @pytest.fixture
 def built():
-    spec = parse_scene({"sea": {"resolution": 64, "size": 100.0, "max_wavelength": 50.0, "wind_speed": 5.0},
-                        "floor": {"enabled": True, "depth": 3.0, "caustics": True, "caustics_tile": 8.0,
-                                  "caustics_size": 64},
-                        "sun": {"elevation": 70.0}}, "c.toml")
+    spec = parse_scene(
+        {
+            "sea": {"resolution": 64, "size": 100.0, "max_wavelength": 50.0, "wind_speed": 5.0},
+            "floor": {"enabled": True, "depth": 3.0, "caustics": True, "caustics_tile": 8.0, "caustics_size": 64},
+            "sun": {"elevation": 70.0},
+        },
+        "c.toml",
+    )
     scene = scene_build.build_scene(spec)
     floor = next(o for o in scene.objects if caustics_floor.KEY in o)
     yield scene, floor

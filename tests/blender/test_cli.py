@@ -1,4 +1,5 @@
 """The command line as a technical director runs it: exit codes, messages, files."""
+
 import os
 import subprocess
 import sys
@@ -13,8 +14,14 @@ pytestmark = pytest.mark.slow
 
 def run(root, *args, timeout=600):
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    return subprocess.run([sys.executable, "-m", "seawater_addon", *map(str, args)], cwd=root,
-                          capture_output=True, text=True, timeout=timeout, env=env)
+    return subprocess.run(
+        [sys.executable, "-m", "seawater_addon", *map(str, args)],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
+    )
 
 
 def one_line_error(r, fragment):
@@ -36,7 +43,10 @@ def test_help_lists_the_commands(root):
     [
         (["render", "sample_scenes/default.toml", "--engine", "luxcore"], "--engine: invalid choice"),
         (["render", "sample_scenes/default.toml", "--frames", "9-3"], "--frames: expected A-B with A <= B"),
-        (["render", "sample_scenes/default.toml", "--samples", "0"], "argument --samples: expected an integer 1..65536, got 0"),
+        (
+            ["render", "sample_scenes/default.toml", "--samples", "0"],
+            "argument --samples: expected an integer 1..65536, got 0",
+        ),
         (["render", "sample_scenes/default.toml", "--resolution", "wide"], "--resolution: expected WxH"),
         (["render", "nowhere.toml"], "nowhere.toml: cannot read the scene file"),
         (["normal-map", "--bump-radius", "-1", "-o", "x.png"], "argument --bump-radius: expected a number > 0"),
@@ -57,13 +67,16 @@ def test_bad_scene_file_names_the_key(root, tmp_path):
 def test_render_writes_frames_and_resumes(root, tmp_path):
     scene = tmp_path / "tiny.toml"
     scene.write_text(
-        "[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = \"CYCLES\"\nresolution = [48, 27]\nsamples = 2\n"
+        '[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "CYCLES"\nresolution = [48, 27]\nsamples = 2\n'
     )
     out = tmp_path / "out"
     r = run(root, "render", scene, "--frames", "1-3", "--out", out)
     assert r.returncode == 0, r.stdout + r.stderr
     assert [ln.split(":")[0] for ln in r.stdout.splitlines() if ln.startswith("frame ")] == [
-        "frame 1 of 3 (#1)", "frame 2 of 3 (#2)", "frame 3 of 3 (#3)"]
+        "frame 1 of 3 (#1)",
+        "frame 2 of 3 (#2)",
+        "frame 3 of 3 (#3)",
+    ]
     files = sorted(p.name for p in out.iterdir())
     assert files == ["tiny_cycles_0001.png", "tiny_cycles_0002.png", "tiny_cycles_0003.png"]
     px = images.read_image(out / files[0])
@@ -94,8 +107,10 @@ def test_normal_map_command_writes_and_never_overwrites(root, tmp_path):
 
 def test_multilayer_exr_with_the_light_model_passes(root, tmp_path):
     scene = tmp_path / "p.toml"
-    scene.write_text('[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "CYCLES"\nresolution = [32, 18]\n'
-                     'samples = 1\nformat = "EXR"\n')
+    scene.write_text(
+        '[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "CYCLES"\nresolution = [32, 18]\n'
+        'samples = 1\nformat = "EXR"\n'
+    )
     r = run(root, "render", scene, "--out", tmp_path, "--passes")
     assert r.returncode == 0, r.stdout + r.stderr
     images.oiio()
@@ -106,12 +121,17 @@ def test_multilayer_exr_with_the_light_model_passes(root, tmp_path):
     exr = tmp_path / "p_cycles_0001.exr"
     assert exr.stat().st_size <= frames_bytes(32, 18, "EXR", 1, passes=True)  # the free-space check's bound holds
     inp = oiio.ImageInput.open(str(exr))
-    parts = {}  # Blender 5 writes one EXR part per pass
+    # Passes by channel name ("ViewLayer.seawater_F.X"): Blender 5 writes one EXR part per pass,
+    # 4.5 every pass into one part; the channel names are the same.
+    channels = {}
     while True:
-        parts[inp.spec().getattribute("oiio:subimagename")] = inp.read_image("float")
+        pixels = inp.read_image("float")
+        for i, name in enumerate(inp.spec().channelnames):
+            channels.setdefault(name.rpartition(".")[0], []).append(pixels[..., i])
         if not inp.seek_subimage(inp.current_subimage() + 1, 0):
             break
     inp.close()
+    parts = {name: np.stack(c, axis=-1) for name, c in channels.items()}
     for p in ("F", "D", "G", "Specular", "R", "T"):
         assert f"ViewLayer.seawater_{p}" in parts, (p, list(parts))
     F = parts["ViewLayer.seawater_F"][..., 0]

@@ -1,5 +1,6 @@
 """Depth colour: Cycles absorbs in a volume along the real ray path, EEVEE at the surface; on a
 flat sea over a white floor both follow Beer-Lambert and agree with each other."""
+
 import numpy as np
 import pytest
 
@@ -16,8 +17,12 @@ SCENE = {
     "sun": {"elevation": 89.0, "azimuth": 0.0, "strength": 3.0},
     "sky": {"type": "COLOR", "color": [0.0, 0.0, 0.0], "strength": 0.0},
     "sea": {"size": 40.0, "resolution": 8, "waves": 1, "wind_speed": 0.0},
-    "shading": {"absorption": PURE_WATER.tolist(), "water_color": [0.0, 0.0, 0.0], "specular": False,
-                "normal_map": False},
+    "shading": {
+        "absorption": PURE_WATER.tolist(),
+        "water_color": [0.0, 0.0, 0.0],
+        "specular": False,
+        "normal_map": False,
+    },
     "floor": {"enabled": True, "depth": DEPTHS[0], "caustics": False, "color": [0.8, 0.8, 0.8]},
     "render": {"resolution": [16, 16], "samples": 16, "format": "EXR"},
 }

@@ -5,6 +5,7 @@ Metric: mean absolute difference of the 8-bit PNGs (display values 0..1), and th
 the engines' different sampling noise). Measured here at 160x90, EEVEE 4 / Cycles 32
 samples: mean 0.0074, blocks over 0.05: 0.0 %. The bounds below are about twice that.
 """
+
 from pathlib import Path
 
 import numpy as np

@@ -1,12 +1,14 @@
 """Saved files render the same sea without the add-on, bit for bit in Cycles."""
+
 import os
 import subprocess
 import sys
 
 import numpy as np
 import pytest
+from check_scripts import run_check
 
-from seawater_addon.blender import images
+from seawater_addon.blender import compat, images
 
 pytestmark = pytest.mark.slow
 
@@ -29,13 +31,35 @@ def test_saved_blend_renders_identically_without_the_addon(root, tmp_path, relia
     scene.write_text(SCENE)
     blend = tmp_path / "saved.blend"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    r = subprocess.run([sys.executable, "-m", "seawater_addon", "render", str(scene), "--out", str(tmp_path / "a"),
-                        "--save-blend", str(blend)], cwd=root, capture_output=True, text=True, env=env, timeout=300)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "seawater_addon",
+            "render",
+            str(scene),
+            "--out",
+            str(tmp_path / "a"),
+            "--save-blend",
+            str(blend),
+        ],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+    )
     assert r.returncode == 0, r.stdout + r.stderr
     first = tmp_path / "a" / "saved_cycles_0012.png"
     second = tmp_path / "b.png"
-    r = subprocess.run([sys.executable, str(root / "tests" / "blender" / "reload_render.py"), str(blend), str(second)],
-                       cwd=tmp_path, capture_output=True, text=True, env=env, timeout=300)
+    r = subprocess.run(
+        [sys.executable, str(root / "tests" / "blender" / "reload_render.py"), str(blend), str(second)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+    )
     assert "RENDERED" in r.stdout, r.stdout[-2000:] + r.stderr[-2000:]
     a, b = images.read_image(first), images.read_image(second)
     assert a.std() > 0.02
@@ -48,8 +72,23 @@ def test_save_blend_never_overwrites(root, tmp_path):
     scene.write_text(SCENE)
     blend = tmp_path / "s.blend"
     blend.write_bytes(b"the artist's work")
-    r = subprocess.run([sys.executable, "-m", "seawater_addon", "render", str(scene), "--out", str(tmp_path),
-                        "--save-blend", str(blend)], cwd=root, capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "seawater_addon",
+            "render",
+            str(scene),
+            "--out",
+            str(tmp_path),
+            "--save-blend",
+            str(blend),
+        ],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode == 2 and "--save-blend" in r.stderr and "exists" in r.stderr
     assert blend.read_bytes() == b"the artist's work"
 
@@ -60,8 +99,14 @@ def test_a_file_from_an_older_version_is_migrated_on_load(root, tmp_path, reliab
     from seawater_addon.nodes import node_groups
 
     env = {**os.environ, "PYTHONPATH": str(root)}
-    r = subprocess.run([sys.executable, str(root / "tests" / "blender" / "old_file_check.py"), str(tmp_path / "old.blend")],
-                       cwd=root, capture_output=True, text=True, timeout=300, env=env)
+    r = subprocess.run(
+        [sys.executable, str(root / "tests" / "blender" / "old_file_check.py"), str(tmp_path / "old.blend")],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+    )
     line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
     assert line, r.stdout[-2000:] + r.stderr[-2000:]
     res = json.loads(line[7:])
@@ -72,12 +117,57 @@ def test_a_file_from_an_older_version_is_migrated_on_load(root, tmp_path, reliab
     reliability("files from an older version reopened and migrated", 1)
 
 
+SAVED_IN_5_0 = "saved_in_5.0"  # tests/data: a scene file and the .blend Blender 5.0.1 saved from it
+
+
+@pytest.mark.skipif(compat.VERSION < (5, 0, 0), reason="a file saved by Blender 5.0 is from the future for 4.5")
+def test_a_file_saved_in_5_0_opens_migrated_and_renders_like_a_scene_made_here(root, tmp_path, reliability):
+    from seawater_addon.nodes import node_groups
+
+    data = root / "tests" / "data"
+    opened = run_check("open_saved_file.py", data / f"{SAVED_IN_5_0}.blend", tmp_path / "opened.png")
+    assert opened["saved_by"][:2] == [5, 0]
+    assert opened["versions"] == {
+        node_groups.sea.NAME: node_groups.sea.VERSION,
+        node_groups.surface.NAME: node_groups.surface.VERSION,
+    }
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "seawater_addon",
+            "render",
+            str(data / f"{SAVED_IN_5_0}.toml"),
+            "--out",
+            str(tmp_path / "made"),
+        ],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    (made,) = (tmp_path / "made").glob("*.png")
+    a, b = images.read_image(tmp_path / "opened.png"), images.read_image(made)
+    assert a.shape == b.shape and a.std() > 0.02  # a real picture: sky, sea, highlight
+    # Blender's own render tests: no more than 1% of pixels differ by more than 0.016.
+    differing = float(np.mean(np.abs(a - b).max(axis=-1) > 0.016))
+    assert differing <= 0.01, f"{differing:.1%} of pixels differ by more than 0.016"
+    reliability("files saved in Blender 5.0 reopened and rendered in this Blender", 1)
+
+
 def test_a_250_frame_render_keeps_memory_flat(root, tmp_path, reliability):
     import json
 
     env = {**os.environ, "PYTHONPATH": str(root)}
-    r = subprocess.run([sys.executable, str(root / "tests" / "blender" / "memory_check.py"), str(tmp_path)],
-                       cwd=root, capture_output=True, text=True, timeout=600, env=env)
+    r = subprocess.run(
+        [sys.executable, str(root / "tests" / "blender" / "memory_check.py"), str(tmp_path)],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=env,
+    )
     line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
     assert line, r.stdout[-2000:] + r.stderr[-2000:]
     res = json.loads(line[7:])

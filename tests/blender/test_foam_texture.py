@@ -1,5 +1,6 @@
 """Foam is textured in the shader: the coverage the sea computes, broken into patches by a
 noise that rides on the surface. Rendered in Cycles through the FOAM debug channel."""
+
 import bpy
 import numpy as np
 
@@ -9,8 +10,16 @@ from seawater_addon.core.params import SeaParams
 
 def _foam_scene():
     scene = bpy.data.scenes.new("foam-texture")
-    params = SeaParams(size=40.0, resolution=160, waves=24, choppiness=2.5, wind_speed=14.0, seed=3,
-                       foam_threshold=0.9, foam_softness=0.5)
+    params = SeaParams(
+        size=40.0,
+        resolution=160,
+        waves=24,
+        choppiness=2.5,
+        wind_speed=14.0,
+        seed=3,
+        foam_threshold=0.9,
+        foam_softness=0.5,
+    )
     mat = shading.sea_material(params, shading={"normal_map": False}, scene=scene)
     sea = sea_object.create_sea(scene.collection, params, material=mat)
     cam = bpy.data.objects.new("cam", bpy.data.cameras.new("cam"))

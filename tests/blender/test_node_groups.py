@@ -1,7 +1,8 @@
 """Node groups built from code: versioned get-or-create, rebuilt in place without breaking users."""
+
 import bpy
 
-from seawater_addon.blender import sea_object, shading
+from seawater_addon.blender import compat, sea_object, shading
 from seawater_addon.core.params import SeaParams
 from seawater_addon.nodes import node_groups
 
@@ -28,9 +29,12 @@ def test_rebuilding_an_outdated_group_keeps_sockets_links_and_values(scene):
     node_groups.sea.ensure()
     assert node.node_tree[G.VERSION_KEY] == node_groups.surface.VERSION
     assert links_into(node) == before_links
-    assert sorted((l.to_node.name, l.from_socket.identifier) for l in mat.node_tree.links if l.from_node == node) == out_links
+    assert (
+        sorted((l.to_node.name, l.from_socket.identifier) for l in mat.node_tree.links if l.from_node == node)
+        == out_links
+    )
     assert abs(node.inputs["IOR"].default_value - 1.4) < 1e-6
-    assert G.socket_identifier(mod.node_group, "Size") == size_id and mod[size_id] == 50.0
+    assert G.socket_identifier(mod.node_group, "Size") == size_id and compat.modifier_input(mod, size_id) == 50.0
     assert sorted(g.name for g in bpy.data.node_groups) == groups  # no ".001"
     assert len(sea_object.evaluated_positions(obj)) == 64
 

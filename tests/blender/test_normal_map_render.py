@@ -1,4 +1,5 @@
 """The sphere-disc normal map read back from Cycles (an object-space normal bake)."""
+
 import bpy
 import numpy as np
 import pytest
@@ -37,9 +38,18 @@ def bake_object_normals(scene, obj, size):
 @pytest.mark.parametrize("resolution, bump_radius", [(10, 0.5), (4, 0.25)])
 def test_baked_normals_are_flat_discs_on_a_smooth_sphere(scene, resolution, bump_radius):
     gen = NM.TexGenSphereNormalMap(resolution, bump_radius)
-    obj = sphere.add_sphere(scene.collection, {"resolution": resolution, "bump_radius": bump_radius,
-                                                "size": SIZE, "radius": 1.0, "location": (0, 0, 0),
-                                                "color": (0.8, 0.8, 0.8)}, "fig sphere")
+    obj = sphere.add_sphere(
+        scene.collection,
+        {
+            "resolution": resolution,
+            "bump_radius": bump_radius,
+            "size": SIZE,
+            "radius": 1.0,
+            "location": (0, 0, 0),
+            "color": (0.8, 0.8, 0.8),
+        },
+        "fig sphere",
+    )
     got = bake_object_normals(scene, obj, SIZE)
     u, v = NM.texel_centres(SIZE, SIZE)
     cu, cv, inside = gen.disc(u, v)
@@ -61,8 +71,12 @@ def test_baked_normals_are_flat_discs_on_a_smooth_sphere(scene, resolution, bump
 def test_normal_map_files_through_openimageio(tmp_path):
     gen = NM.TexGenSphereNormalMap(10, 0.5)
     px = gen.image(64)
-    for name, depth, tol in (("m8.png", "8", 1 / 255), ("m16.png", "16", 1 / 65535), ("mh.exr", "half", 1e-3),
-                             ("mf.exr", "float", 1e-7)):
+    for name, depth, tol in (
+        ("m8.png", "8", 1 / 255),
+        ("m16.png", "16", 1 / 65535),
+        ("mh.exr", "half", 1e-3),
+        ("mf.exr", "float", 1e-7),
+    ):
         path = images.write_image(tmp_path / name, px, depth=depth)
         back = images.read_image(path)
         assert np.max(np.abs(back - px)) <= tol + 1e-7, name
@@ -70,11 +84,11 @@ def test_normal_map_files_through_openimageio(tmp_path):
         assert img.colorspace_settings.name == "Non-Color" and img.packed_file is not None
     from seawater_addon.core.params import ParameterError
 
-    with pytest.raises(ParameterError, match="exists"):
+    with pytest.raises(ParameterError, match=r"exists"):
         images.write_image(tmp_path / "m8.png", px)
-    with pytest.raises(ParameterError, match="does not exist"):
+    with pytest.raises(ParameterError, match=r"does not exist"):
         images.write_image(tmp_path / "no" / "x.png", px)
-    with pytest.raises(ParameterError, match="expected a .png or .exr"):
+    with pytest.raises(ParameterError, match=r"expected a .png or .exr"):
         images.write_image(tmp_path / "x.jpg", px)
 
 

@@ -1,5 +1,6 @@
 """Every operator property and sea setting at invalid values: a named error or a clamped value, never
 a crash, a traceback from our code, or a half-built scene."""
+
 import math
 import os
 
@@ -27,8 +28,11 @@ def _names_it(err, prop):
     enum value gets bpy's bare "expected a string enum", which we cannot change)."""
     msg = str(err)
     if prop.type == "ENUM":
-        return (prop.identifier in msg or all(i.identifier in msg for i in prop.enum_items)
-                or "expected a string enum" in msg)
+        return (
+            prop.identifier in msg
+            or all(i.identifier in msg for i in prop.enum_items)
+            or "expected a string enum" in msg
+        )
     return prop.identifier in msg
 
 
@@ -71,7 +75,7 @@ def test_every_operator_property_at_invalid_values(sea, reliability):
                     continue
                 except RuntimeError as e:  # our self.report: the message names a parameter
                     msg = str(e)
-                    assert msg.startswith("Error: ") and ": expected" in msg or "raise" in msg, msg
+                    assert (msg.startswith("Error: ") and ": expected" in msg) or "raise" in msg, msg
                     assert "Traceback" not in msg, msg
                     errors += 1
                     assert _counts() == before, (op.idname(), prop.identifier, value)
@@ -106,7 +110,9 @@ def test_every_sea_setting_at_invalid_values_keeps_the_last_good_sea(sea, reliab
             pos = sea_object.evaluated_positions(sea)
             assert np.isfinite(pos).all(), (prop.identifier, value)
             if sea.seawater.error:  # refused: the message names a parameter and its range
-                assert ": " in sea.seawater.error and ("expected" in sea.seawater.error or "raise" in sea.seawater.error)
+                assert ": " in sea.seawater.error and (
+                    "expected" in sea.seawater.error or "raise" in sea.seawater.error
+                )
                 assert pos.shape == good.shape
             else:
                 spec.check(now)  # accepted values are clamped into the documented range

@@ -1,4 +1,5 @@
 """Presets and render setup, as the panel's buttons run them."""
+
 import bpy
 import numpy as np
 import pytest
@@ -42,7 +43,7 @@ def test_setup_render_touches_only_what_the_sea_needs(sea, scene):
     assert bpy.ops.seawater.setup_render(engine="CYCLES", samples=24) == {"FINISHED"}
     assert scene.render.engine == "CYCLES" and scene.cycles.samples == 24
     assert bpy.ops.seawater.setup_render(engine="EEVEE", samples=8) == {"FINISHED"}
-    assert scene.render.engine == "BLENDER_EEVEE" and scene.eevee.taa_render_samples == 8
+    assert scene.render.engine.startswith("BLENDER_EEVEE") and scene.eevee.taa_render_samples == 8
     assert scene.eevee.use_raytracing
     assert (scene.render.resolution_x, scene.render.resolution_y) == (1234, 567)
     assert scene.render.image_settings.file_format == "JPEG"
@@ -59,10 +60,10 @@ def test_generate_normal_map_operator_defaults_edges_and_files(scene, tmp_path):
     target = tmp_path / "map.exr"
     s.normal_map_size, s.normal_map_path = 32, str(target)
     assert bpy.ops.seawater.generate_normal_map() == {"FINISHED"} and target.is_file()
-    with pytest.raises(RuntimeError, match="file: .*map.exr exists"):
+    with pytest.raises(RuntimeError, match=r"file: .*map.exr exists"):
         bpy.ops.seawater.generate_normal_map()
     assert bpy.ops.seawater.generate_normal_map(overwrite=True) == {"FINISHED"}
     s.normal_map_path = str(tmp_path / "missing" / "map.png")
-    with pytest.raises(RuntimeError, match="file: folder .* does not exist"):
+    with pytest.raises(RuntimeError, match=r"file: folder .* does not exist"):
         bpy.ops.seawater.generate_normal_map()
     s.normal_map_path = ""

@@ -1,4 +1,5 @@
 """Registration lifecycle and the panels' draw() against the registered properties."""
+
 import bpy
 import pytest
 
@@ -12,8 +13,12 @@ def registered_names():
 
 
 def our_handlers():
-    return [h for hs in (bpy.app.handlers.frame_change_post, bpy.app.handlers.load_post) for h in hs
-            if h.__module__.startswith("seawater_addon")]
+    return [
+        h
+        for hs in (bpy.app.handlers.frame_change_post, bpy.app.handlers.load_post)
+        for h in hs
+        if h.__module__.startswith("seawater_addon")
+    ]
 
 
 def test_register_unregister_cycles_leave_nothing_behind(reliability):
@@ -113,8 +118,17 @@ def test_sea_panel_lists_every_setting(scene):
     log = []
     panels.SEAWATER_PT_sea.draw(type("P", (), {"layout": Recorder(log)})(), Ctx(obj, scene))
     drawn = {n for kind, n in log if kind == "prop"}
-    assert {"size", "resolution", "spectrum", "wind_speed", "wind_direction", "choppiness", "seed",
-            "tile", "loop_period"} <= drawn
+    assert {
+        "size",
+        "resolution",
+        "spectrum",
+        "wind_speed",
+        "wind_direction",
+        "choppiness",
+        "seed",
+        "tile",
+        "loop_period",
+    } <= drawn
 
 
 def test_buttons_say_why_they_are_greyed_out(scene):

@@ -1,4 +1,5 @@
 """The Geometry Nodes sea against the numpy reference: metres, read from the depsgraph."""
+
 import bpy
 import numpy as np
 import pytest
@@ -23,8 +24,9 @@ def add(scene, **kw):
     return sea_object.create_sea(scene.collection, SeaParams(**kw))
 
 
-@pytest.mark.parametrize("waves, resolution, choppiness", [(1, 64, 0.7), (8, 256, 0.7), (64, 1024, 0.7),
-                                                           (16, 256, 0.0)])
+@pytest.mark.parametrize(
+    "waves, resolution, choppiness", [(1, 64, 0.7), (8, 256, 0.7), (64, 1024, 0.7), (16, 256, 0.0)]
+)
 def test_evaluated_positions_match_numpy(scene, waves, resolution, choppiness):
     """Choppiness 0 takes the group's pure-height branch (H only), choppy seas the full sum."""
     params = SeaParams(waves=waves, resolution=resolution, size=200.0, choppiness=choppiness, seed=waves)
@@ -72,17 +74,18 @@ def test_foam_appears_exactly_where_the_jacobian_folds(scene):
     _pos, f = reference(params, 20)
     J = W.jacobian(f).ravel()
     want = node_groups.waves.foam_amount(J, params.foam_threshold, params.foam_softness)
-    assert 0.001 < np.mean(J < params.foam_threshold) < 0.5
+    assert 0.001 < np.mean(params.foam_threshold > J) < 0.5
     assert np.max(np.abs(foam - want)) < 1e-3
     clear = np.abs(J - params.foam_threshold) > 1e-3
-    assert np.array_equal((foam > 0)[clear], (J < params.foam_threshold)[clear])
+    assert np.array_equal((foam > 0)[clear], (params.foam_threshold > J)[clear])
 
 
 def test_lingering_foam_in_nodes_matches_numpy(scene, tmp_path):
     """Foam that outlives its crest (foam_fade): nodes and numpy agree on any single frame, and
     no frame needs the frames before it."""
-    params = SeaParams(waves=16, resolution=48, size=60.0, choppiness=2.5, wind_speed=14.0, seed=3,
-                       foam_fade=1.5, foam_history=5)
+    params = SeaParams(
+        waves=16, resolution=48, size=60.0, choppiness=2.5, wind_speed=14.0, seed=3, foam_fade=1.5, foam_history=5
+    )
     obj = sea_object.create_sea(scene.collection, params)
     scene.frame_set(37)  # straight to the frame: no history is needed
     foam = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM)
@@ -235,7 +238,7 @@ def test_a_sea_appended_from_another_file_is_the_same_sea(scene, tmp_path):
     bpy.data.libraries.write(str(path), {obj}, fake_user=True)
     name = obj.name
     bpy.data.objects.remove(obj)
-    with bpy.data.libraries.load(str(path), link=False) as (src, dst):
+    with bpy.data.libraries.load(str(path), link=False) as (_src, dst):
         dst.objects = [name]
     appended = dst.objects[0]
     scene.collection.objects.link(appended)

@@ -1,11 +1,12 @@
 """The sea shader's terms rendered by Cycles into float EXR, pixel by pixel against numpy."""
+
 import math
 
 import bpy
 import numpy as np
 import pytest
-
 import shader_harness as H
+
 from seawater_addon.nodes import node_groups
 
 pytestmark = pytest.mark.render

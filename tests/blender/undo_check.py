@@ -3,6 +3,7 @@ the state before, redo, compare with the state after. Prints one RESULT line of 
 
 Undo reloads data-blocks, so everything is looked up again by name after each step.
 """
+
 import json
 
 import bpy
@@ -17,21 +18,31 @@ COLLECTIONS = ("objects", "meshes", "materials", "node_groups", "images", "scene
 def fingerprint():
     scene = bpy.context.scene
     fp = {k: sorted(i.name for i in getattr(bpy.data, k)) for k in COLLECTIONS}
-    fp["render"] = [scene.render.engine, scene.eevee.taa_render_samples, scene.cycles.samples,
-                    scene.eevee.use_shadows, scene.cycles.max_bounces, scene.cycles.caustics_refractive]
+    fp["render"] = [
+        scene.render.engine,
+        scene.eevee.taa_render_samples,
+        scene.cycles.samples,
+        scene.eevee.use_shadows,
+        scene.cycles.max_bounces,
+        scene.cycles.caustics_refractive,
+    ]
     for obj in bpy.data.objects:
         if obj.seawater.is_sea:
             fp[obj.name] = {s.name: _plain(getattr(obj.seawater, s.name)) for s in SEA_SPECS}
             fp[obj.name + " mesh"] = round(float(np.abs(sea_object.evaluated_positions(obj)).sum()), 3)
             node = shading.surface_node(obj.active_material)
-            fp[obj.name + " shading"] = {i.name: _plain(i.default_value) for i in node.inputs
-                                         if hasattr(i, "default_value")}
+            fp[obj.name + " shading"] = {
+                i.name: _plain(i.default_value) for i in node.inputs if hasattr(i, "default_value")
+            }
     return fp
 
 
 def _plain(v):
-    return [round(float(x), 5) for x in v] if hasattr(v, "__len__") and not isinstance(v, str) else (
-        round(v, 5) if isinstance(v, float) else v)
+    return (
+        [round(float(x), 5) for x in v]
+        if hasattr(v, "__len__") and not isinstance(v, str)
+        else (round(v, 5) if isinstance(v, float) else v)
+    )
 
 
 def select_sea():
@@ -58,12 +69,18 @@ STEPS = [  # (label, action): what an artist does from the panel, in order
     ("seawater.add_sea", lambda: bpy.ops.seawater.add_sea("EXEC_DEFAULT", True, resolution=16, waves=4)),
     ("edit wind speed", set_wind),
     ("seawater.update_sea", lambda: bpy.ops.seawater.update_sea("EXEC_DEFAULT", True)),
-    ("seawater.apply_preset storm", lambda: (select_sea(), bpy.ops.seawater.apply_preset("EXEC_DEFAULT", True,
-                                                                                          name="storm"))),
-    ("seawater.apply_preset tropical_shallows",
-     lambda: (select_sea(), bpy.ops.seawater.apply_preset("EXEC_DEFAULT", True, name="tropical_shallows"))),
-    ("seawater.setup_render CYCLES", lambda: bpy.ops.seawater.setup_render("EXEC_DEFAULT", True, engine="CYCLES",
-                                                                           samples=8)),
+    (
+        "seawater.apply_preset storm",
+        lambda: (select_sea(), bpy.ops.seawater.apply_preset("EXEC_DEFAULT", True, name="storm")),
+    ),
+    (
+        "seawater.apply_preset tropical_shallows",
+        lambda: (select_sea(), bpy.ops.seawater.apply_preset("EXEC_DEFAULT", True, name="tropical_shallows")),
+    ),
+    (
+        "seawater.setup_render CYCLES",
+        lambda: bpy.ops.seawater.setup_render("EXEC_DEFAULT", True, engine="CYCLES", samples=8),
+    ),
     ("seawater.setup_render EEVEE", lambda: bpy.ops.seawater.setup_render("EXEC_DEFAULT", True, engine="EEVEE")),
     ("seawater.generate_normal_map", lambda: bpy.ops.seawater.generate_normal_map("EXEC_DEFAULT", True)),
 ]

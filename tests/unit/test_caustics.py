@@ -1,4 +1,5 @@
 """Caustics on the sea floor: uniform under a flat sea, energy conserved, moving with the waves."""
+
 import math
 
 import numpy as np
@@ -13,8 +14,13 @@ TILE = 32.0
 
 def lattice_wave(m=8, amplitude=0.15, depth=10.0):
     k = 2 * math.pi * m / TILE
-    return W.WaveSet(np.array([amplitude]), np.array([k]), np.array([0.0]),
-                     np.array([math.sqrt(9.80665 * k * math.tanh(k * depth))]), np.array([0.0]))
+    return W.WaveSet(
+        np.array([amplitude]),
+        np.array([k]),
+        np.array([0.0]),
+        np.array([math.sqrt(9.80665 * k * math.tanh(k * depth))]),
+        np.array([0.0]),
+    )
 
 
 def test_a_flat_sea_gives_uniform_intensity_one_minus_f0():
@@ -25,8 +31,18 @@ def test_a_flat_sea_gives_uniform_intensity_one_minus_f0():
 
 
 def test_energy_is_conserved():
-    ws = W.make_waves(SeaParams(tile=True, size=TILE, max_wavelength=TILE, min_wavelength=1.0, waves=24,
-                                wind_speed=6.0, resolution=256, seed=2))
+    ws = W.make_waves(
+        SeaParams(
+            tile=True,
+            size=TILE,
+            max_wavelength=TILE,
+            min_wavelength=1.0,
+            waves=24,
+            wind_speed=6.0,
+            resolution=256,
+            seed=2,
+        )
+    )
     sun = (0.3, 0.2, 0.93)
     img = caustics(ws, TILE, 1.3, sun, depth=4.0, size=128, chop=0.5)
     assert img.std() > 0.05  # a real caustic pattern

@@ -1,4 +1,5 @@
 """Frame ranges and render-farm chunks."""
+
 import pytest
 
 from seawater_addon.core import frames as F
@@ -35,7 +36,11 @@ def test_resolution_and_names(tmp_path):
 def test_free_space_check_names_the_folder_and_sizes():
     need = F.frames_bytes(1920, 1080, "PNG", 250)
     assert need >= 250 * 1920 * 1080 * 4
-    assert F.frames_bytes(64, 64, "EXR", 1, passes=True) > F.frames_bytes(64, 64, "EXR", 1) > F.frames_bytes(64, 64, "PNG", 1)
+    assert (
+        F.frames_bytes(64, 64, "EXR", 1, passes=True)
+        > F.frames_bytes(64, 64, "EXR", 1)
+        > F.frames_bytes(64, 64, "PNG", 1)
+    )
     F.check_free_space(need, need, "out")
     with pytest.raises(ParameterError, match=r"--out: out has 1\.0 MiB free; the frames to render need up to 2\.0 MiB"):
         F.check_free_space(2**20, 2**21, "out")

@@ -1,18 +1,51 @@
 """Fuzzing the scene-file loader: no input crashes it or hangs it; bad input is a ParameterError."""
+
+import contextlib
 import math
 import time
 
 import numpy as np
 
-from seawater_addon.core.params import ParameterError
+from seawater_addon.core.params import SEA_SPECS, SHADING_SPECS, ParameterError
 from seawater_addon.core.scene_file import SECTIONS, load_scene, parse_scene
-from seawater_addon.core.params import SEA_SPECS, SHADING_SPECS
 
-TABLES = {**{k: [s.name for s in v] for k, v in SECTIONS.items()},
-          "sea": [s.name for s in SEA_SPECS] + ["enabled"], "shading": [s.name for s in SHADING_SPECS]}
-WEIRD = [0, -1, 1, 2**63, -(2**63), 0.0, -0.0, 1e308, -1e308, math.inf, -math.inf, math.nan, True, False, "",
-         "x", "EEVEE", "JONSWAP", [], [1], [1, 2], [1, 2, 3], [1, 2, 3, 4], ["a", "b", "c"], [math.nan, 0, 0],
-         {}, {"a": 1}, "\x00", "é" * 1000, 1e-320]
+TABLES = {
+    **{k: [s.name for s in v] for k, v in SECTIONS.items()},
+    "sea": [s.name for s in SEA_SPECS] + ["enabled"],
+    "shading": [s.name for s in SHADING_SPECS],
+}
+WEIRD = [
+    0,
+    -1,
+    1,
+    2**63,
+    -(2**63),
+    0.0,
+    -0.0,
+    1e308,
+    -1e308,
+    math.inf,
+    -math.inf,
+    math.nan,
+    True,
+    False,
+    "",
+    "x",
+    "EEVEE",
+    "JONSWAP",
+    [],
+    [1],
+    [1, 2],
+    [1, 2, 3],
+    [1, 2, 3, 4],
+    ["a", "b", "c"],
+    [math.nan, 0, 0],
+    {},
+    {"a": 1},
+    "\x00",
+    "é" * 1000,
+    1e-320,
+]
 
 
 def random_document(rng):
@@ -54,15 +87,13 @@ def test_random_documents_never_crash_the_loader(reliability):
 def test_random_bytes_never_crash_the_file_reader(tmp_path, reliability):
     rng = np.random.default_rng(7)
     path = tmp_path / "g.toml"
-    seeds = [b'[sea]\nsize = 3.0\n', b'name = "x"\n[render]\nresolution = [64, 36]\n', b'[camera]\nlens = 50\n']
+    seeds = [b"[sea]\nsize = 3.0\n", b'name = "x"\n[render]\nresolution = [64, 36]\n', b"[camera]\nlens = 50\n"]
     for i in range(400):
         base = bytearray(seeds[i % 3])
         for _ in range(rng.integers(1, 6)):
             pos = int(rng.integers(0, len(base) + 1))
             base[pos:pos] = bytes([int(rng.integers(0, 256))])
         path.write_bytes(bytes(base))
-        try:
+        with contextlib.suppress(ParameterError):
             load_scene(path)
-        except ParameterError:
-            pass
     reliability("scene files with random bytes inserted", 400)

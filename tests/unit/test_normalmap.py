@@ -1,4 +1,5 @@
 """The paper's sphere-disc normal map (TexGenSphereNormalMap) and the sea-detail maps."""
+
 import math
 
 import numpy as np
@@ -6,6 +7,7 @@ import pytest
 
 from seawater_addon.core import normalmap as NM
 from seawater_addon.core import waves as W
+from seawater_addon.core.numerics import trapezoid
 from seawater_addon.core.params import ParameterError, SeaParams
 
 
@@ -87,7 +89,7 @@ def test_detail_map_slopes_have_the_spectrum_mean_square_slope():
     # mean square slope of the waves the map holds: int k^2 S(omega) domega over its band
     k_hi = math.pi * 256 / 20.0
     w = np.geomspace(W.omega_of_k(2.0, p.depth), W.omega_of_k(k_hi, p.depth), 4000)
-    expected = np.trapz(W.k_of_omega(w, p.depth) ** 2 * W.spectrum(p, w), w)
+    expected = trapezoid(W.k_of_omega(w, p.depth) ** 2 * W.spectrum(p, w), w)
     assert mss == pytest.approx(expected, rel=0.15)
 
 
@@ -105,7 +107,7 @@ def test_closed_form_equals_the_tangent_frame_projection():
     rng = np.random.default_rng(1)
     u, v = rng.random(500), rng.random(500) * 0.98 + 0.01
     frames = gen.normals(u, v)
-    closed = np.array([gen.tangent_normal(a, b) for a, b in zip(u, v)])
+    closed = np.array([gen.tangent_normal(a, b) for a, b in zip(u, v, strict=True)])
     assert np.allclose(frames, closed, atol=1e-12)
 
 

@@ -1,9 +1,11 @@
 """The light model (Eqs. 2-6) against values derived by hand and physical constants."""
+
 import math
 
 import numpy as np
 import pytest
 
+from seawater_addon.core.numerics import trapezoid
 from seawater_addon.nodes import node_groups
 
 O = node_groups.optics
@@ -39,7 +41,7 @@ def test_beckmann_peak_and_normalisation(m):
     assert O.beckmann(1.0, m) == pytest.approx(1.0 / (math.pi * m * m))
     # int D(a) cos(a) d(omega) over the hemisphere = 2 pi int D cos sin da = 1
     a = np.linspace(0.0, math.pi / 2 - 1e-6, 200001)
-    integral = 2 * math.pi * np.trapz(O.beckmann(np.cos(a), m) * np.cos(a) * np.sin(a), a)
+    integral = 2 * math.pi * trapezoid(O.beckmann(np.cos(a), m) * np.cos(a) * np.sin(a), a)
     assert integral == pytest.approx(1.0, abs=2e-3)
 
 
@@ -85,7 +87,7 @@ def test_cook_torrance_at_the_mirror_direction():
     # N = V = L: H = N, F = F0, D = 1/(pi m^2), G = 1, so Eq. 5 is ks F0 / pi / (pi m^2) * E.
     n = np.array([0.0, 0.0, 1.0])
     m, ks, E = 0.3, math.pi / 4, 2.5
-    spec, F, D, G = O.cook_torrance(n, n, n, m, 1.0, WATER, ks, E)
+    spec, F, _D, G = O.cook_torrance(n, n, n, m, 1.0, WATER, ks, E)
     f0 = ((1 - WATER) / (1 + WATER)) ** 2
     assert spec == pytest.approx(ks * f0 / math.pi / (math.pi * m * m) * E)
     assert (F, G) == (pytest.approx(f0), 1.0)
@@ -100,7 +102,7 @@ def test_cook_torrance_is_dark_when_the_light_is_below_the_surface():
 def test_formulas_evaluate_on_arrays():
     rng = np.random.default_rng(0)
     N = O.normalize(rng.normal(size=(100, 3)) * [0.2, 0.2, 1] + [0, 0, 3])
-    V = O.normalize(rng.normal(size=(100, 3)) + [0, 0, 2])
+    V = O.normalize(rng.normal(size=(100, 3)) + np.array([0, 0, 2]))
     L = np.broadcast_to(O.normalize(np.array([0.3, 0.2, 1.0])), (100, 3))
-    spec, F, D, G = O.cook_torrance(N, V, L, 0.2, 1.0, WATER, 1.0, 1.0)
+    spec, _F, _D, _G = O.cook_torrance(N, V, L, 0.2, 1.0, WATER, 1.0, 1.0)
     assert spec.shape == (100,) and np.all(np.isfinite(spec)) and np.all(spec >= 0)

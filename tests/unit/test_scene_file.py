@@ -1,4 +1,5 @@
 """Scene files: every key checked, every error names the file, the key and the type."""
+
 from pathlib import Path
 
 import pytest
@@ -48,15 +49,15 @@ def test_bad_keys_and_values_are_named(doc, message):
 
 
 def test_unreadable_and_malformed_files(tmp_path):
-    with pytest.raises(ParameterError, match="cannot read the scene file"):
+    with pytest.raises(ParameterError, match=r"cannot read the scene file"):
         load_scene(tmp_path / "missing.toml")
     bad = tmp_path / "bad.toml"
     bad.write_text("[sea\nsize = 3\n")
-    with pytest.raises(ParameterError, match="bad.toml: not valid TOML"):
+    with pytest.raises(ParameterError, match=r"bad.toml: not valid TOML"):
         load_scene(bad)
     binary = tmp_path / "bin.toml"
     binary.write_bytes(b"\xff\xfe\x00")
-    with pytest.raises(ParameterError, match="not a UTF-8 text file"):
+    with pytest.raises(ParameterError, match=r"not a UTF-8 text file"):
         load_scene(binary)
 
 
@@ -82,7 +83,7 @@ def test_presets_are_physically_sensible_and_nameable():
     assert 3.0 < hs["storm"] < 12.0  # a gale's fully developed sea (0.21 U^2/g = 7.7 m at 19 m/s, band-limited)
     over = parse_scene({"preset": "storm", "sea": {"wind_speed": 15.0}}, "p.toml")
     assert over.sea.wind_speed == 15.0 and over.sea.choppiness == PRESETS["storm"]["sea"]["choppiness"]
-    with pytest.raises(ParameterError, match="p.toml: preset: expected one of 'calm'"):
+    with pytest.raises(ParameterError, match=r"p.toml: preset: expected one of 'calm'"):
         parse_scene({"preset": "hurricane"}, "p.toml")
 
 

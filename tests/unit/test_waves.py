@@ -1,4 +1,5 @@
 """The height-field model (Eq. 1) and its ocean spectra, in numpy: metres and seconds."""
+
 import numpy as np
 import pytest
 
@@ -11,8 +12,13 @@ G = 9.80665
 def single_wave(wavelength, depth=1000.0, amplitude=1.0, direction=0.0):
     k = 2 * np.pi / wavelength
     w = np.sqrt(G * k * np.tanh(k * depth))
-    return W.WaveSet(np.array([amplitude]), np.array([k * np.cos(direction)]), np.array([k * np.sin(direction)]),
-                     np.array([w]), np.array([0.0]))
+    return W.WaveSet(
+        np.array([amplitude]),
+        np.array([k * np.cos(direction)]),
+        np.array([k * np.sin(direction)]),
+        np.array([w]),
+        np.array([0.0]),
+    )
 
 
 def crest_position(waves, t, wavelength):
@@ -51,8 +57,15 @@ def test_dispersion_inverts_in_deep_and_shallow_water():
 def test_pierson_moskowitz_significant_height_is_0_21_u2_over_g():
     # Pierson & Moskowitz (1964): a fully developed sea has Hs = 0.21 U19.5^2 / g.
     for u in (5.0, 10.0, 15.0):
-        p = SeaParams(spectrum="PIERSON_MOSKOWITZ", wind_speed=u, waves=64, min_wavelength=0.5,
-                      max_wavelength=5000.0, size=200.0, resolution=2048)
+        p = SeaParams(
+            spectrum="PIERSON_MOSKOWITZ",
+            wind_speed=u,
+            waves=64,
+            min_wavelength=0.5,
+            max_wavelength=5000.0,
+            size=200.0,
+            resolution=2048,
+        )
         hs = W.make_waves(p).significant_height()
         assert hs == pytest.approx(0.21 * u * u / G, rel=0.02)
 
@@ -60,8 +73,15 @@ def test_pierson_moskowitz_significant_height_is_0_21_u2_over_g():
 @pytest.mark.parametrize("spectrum", ["PIERSON_MOSKOWITZ", "JONSWAP", "PHILLIPS"])
 def test_wave_set_carries_the_spectrum_energy(spectrum):
     # Hs = 4 sqrt(m0): the components' variance sum(A^2/2) equals the band integral of S.
-    p = SeaParams(spectrum=spectrum, wind_speed=9.0, waves=16, min_wavelength=2.0, max_wavelength=300.0, size=400.0,
-                  resolution=512)
+    p = SeaParams(
+        spectrum=spectrum,
+        wind_speed=9.0,
+        waves=16,
+        min_wavelength=2.0,
+        max_wavelength=300.0,
+        size=400.0,
+        resolution=512,
+    )
     assert W.make_waves(p).significant_height() == pytest.approx(W.spectral_hs(p), rel=0.01)
 
 
@@ -227,8 +247,8 @@ def test_foam_without_fade_is_where_the_surface_folds_now():
     J = W.jacobian(f)
     foam = W.foam_grid(waves, xs, xs, 3.0, p)
     assert 0.02 < (foam > 0).mean() < 0.6  # the test sea does break, in places
-    assert np.array_equal(foam > 0, J < p.foam_threshold)
-    assert np.allclose(foam[J <= p.foam_threshold - p.foam_softness], 1.0)
+    assert np.array_equal(foam > 0, p.foam_threshold > J)
+    assert np.allclose(foam[p.foam_threshold - p.foam_softness >= J], 1.0)
 
 
 def test_remembered_foam_equals_a_frame_by_frame_bake():
@@ -238,7 +258,7 @@ def test_remembered_foam_equals_a_frame_by_frame_bake():
     p, waves, xs = _breaking_sea(foam_fade=fade, foam_history=history)
     frames = np.arange(40, 101)
     baked = W.foam_stateful([_amount(waves, xs, n / fps, p) for n in frames], 1 / fps, fade)
-    for n, bake in zip(frames[-3:], baked[-3:]):
+    for n, bake in zip(frames[-3:], baked[-3:], strict=True):
         live = W.foam_grid(waves, xs, xs, n / fps, p)
         assert np.all(live <= bake + 1e-9)  # the window sees a subset of the bake's past
         assert np.max(bake - live) <= np.exp(-3.0) + 1e-9

@@ -1,0 +1,24 @@
+"""Run a check script of tests/blender in a fresh interpreter and read its one RESULT line.
+
+Some checks need a process of their own (a Blender user folder set before bpy is imported, a
+file reopened, memory measured from the start); each prints ``RESULT <json>`` when it is done.
+"""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PREFIX = "RESULT "
+
+
+def run_check(script, *args, cwd=ROOT, env=None, timeout=300):
+    """The JSON of ``script``'s RESULT line; fails with the script's output when there is none."""
+    env = {"PYTHONPATH": str(ROOT), **os.environ, **(env or {})}
+    cmd = [sys.executable, str(ROOT / "tests" / "blender" / script), *map(str, args)]
+    r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
+    line = next((ln for ln in r.stdout.splitlines() if ln.startswith(PREFIX)), None)
+    assert line, f"{script} printed no RESULT line (exit {r.returncode}):\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
+    return json.loads(line[len(PREFIX) :])
