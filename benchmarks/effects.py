@@ -104,7 +104,7 @@ def render_cost(quick, resolution=(96, 54)):
             return sorted(samples)[len(samples) // 2]
 
         for engine, samples in (("EEVEE", 2), ("CYCLES", 16)):
-            render_setup.configure(scene, engine, samples=samples, resolution=resolution)
+            render_setup.configure(scene, engine, samples=samples, resolution=resolution, deterministic=True)
             full = render_ms()
             shading.apply_shading(mat, {"volume": False}, only={"volume"})
             no_volume = render_ms()

@@ -33,7 +33,7 @@ def run(root, quick=False, resolution=(160, 90)):
     repeats = 2 if quick else 3
     with tempfile.TemporaryDirectory() as d:
         for engine, samples in (("EEVEE", 4), ("CYCLES", 16)):
-            render_setup.configure(scene, engine, samples=samples, resolution=resolution)
+            render_setup.configure(scene, engine, samples=samples, resolution=resolution, deterministic=True)
             times = {}
             for label, mat in (("sea", ours), ("principled", plain)):
                 sea_object.set_material(sea, mat)

@@ -31,25 +31,38 @@ _SOCKET = {
 }
 
 
-def get_or_create_tree(name: str, tree_type: TreeType, version: int):
-    """The node group called ``name``; (re)built when missing or older than ``version``.
+def local_tree(name: str):
+    """This file's own node group called ``name`` (never one linked from a library), or None."""
+    import bpy
 
-    Returns ``(tree, fresh)``; a fresh tree is empty and must be filled by the caller.
+    return bpy.data.node_groups.get((name, None))
+
+
+def ensure_tree(name: str, tree_type: TreeType, version: int, inputs, outputs, build):
+    """The node group called ``name``, built by ``build(tree)`` when missing or older than
+    ``version``, with exactly the sockets ``inputs`` and ``outputs`` (see add_interface).
+
     Rebuilding happens in place, so every user of the group (modifiers, materials, other
-    groups) keeps pointing at it and no ``.001`` copy appears.
+    groups) keeps pointing at it and no ``.001`` copy appears. The version is written only
+    after the build succeeded, so a failed build is tried again rather than taken as current.
+    A group linked from a library is never touched: this file gets its own.
     """
     import bpy
 
-    tree = bpy.data.node_groups.get(name)
+    tree = local_tree(name)
     if tree is not None and tree.bl_idname != tree_type:
         raise ValueError(f"node group {name!r} exists but is a {tree.bl_idname}, not a {tree_type}")
     if tree is not None and tree.get(VERSION_KEY, 0) >= version:
-        return tree, False
+        return tree
     if tree is None:
         tree = bpy.data.node_groups.new(name, tree_type)
     tree.nodes.clear()  # the interface is reconciled by add_interface, keeping socket identities
+    if VERSION_KEY in tree:
+        del tree[VERSION_KEY]
+    add_interface(tree, inputs, outputs)
+    build(tree)
     tree[VERSION_KEY] = version
-    return tree, True
+    return tree
 
 
 def add_interface(tree, inputs, outputs):
@@ -114,21 +127,20 @@ class Formula:
         return outs[0] if len(outs) == 1 else outs
 
     def ensure(self):
-        tree, fresh = get_or_create_tree(self.name, self.tree_type, self.version)
-        if fresh:
-            add_interface(tree, self.inputs, self.outputs)
-            b = expr.Builder(tree, x0=200.0)
-            gin = b.node("NodeGroupInput", depth=0)
-            args = [expr.Sock(b, gin.outputs[n], vector=(k == "VECTOR")) for n, k, _ in self.inputs]
-            res = self.fn(*args)
-            res = res if isinstance(res, tuple) else (res,)
-            gout = b.node("NodeGroupOutput", depth=max(b.depth_of.values()) + 1)
-            for (n, _k), r in zip(self.outputs, res, strict=True):
-                if isinstance(r, expr.Sock):
-                    b.link(r.socket, gout.inputs[n])
-                else:
-                    gout.inputs[n].default_value = r
-        return tree
+        return ensure_tree(self.name, self.tree_type, self.version, self.inputs, self.outputs, self._build)
+
+    def _build(self, tree):
+        b = expr.Builder(tree, x0=200.0)
+        gin = b.node("NodeGroupInput", depth=0)
+        args = [expr.Sock(b, gin.outputs[n], vector=(k == "VECTOR")) for n, k, _ in self.inputs]
+        res = self.fn(*args)
+        res = res if isinstance(res, tuple) else (res,)
+        gout = b.node("NodeGroupOutput", depth=max(b.depth_of.values()) + 1)
+        for (n, _k), r in zip(self.outputs, res, strict=True):
+            if isinstance(r, expr.Sock):
+                b.link(r.socket, gout.inputs[n])
+            else:
+                gout.inputs[n].default_value = r
 
 
 def formula(name, tree_type, inputs, outputs, version=1):

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from . import expr, waves
 from .expr import greater
-from .groups import add_interface, get_or_create_tree
+from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
 VERSION = 3  # 2: foam remembers breaking crests (Foam Fade, Foam History)
@@ -46,11 +46,7 @@ OUTPUTS = (("Geometry", "GEOMETRY"),)
 
 def ensure():
     """The sea node group, built on first use or rebuilt in place when older."""
-    tree, fresh = get_or_create_tree(NAME, "GeometryNodeTree", VERSION)
-    if fresh:
-        add_interface(tree, INPUTS, OUTPUTS)
-        _build(tree)
-    return tree
+    return ensure_tree(NAME, "GeometryNodeTree", VERSION, INPUTS, OUTPUTS, _build)
 
 
 def _build(tree):

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from . import expr, optics
 from .expr import Sock, dot, equal, maximum, normalize, scale, splat, vexp, vmix
-from .groups import add_interface, get_or_create_tree
+from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
 VERSION = 6  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
@@ -66,11 +66,7 @@ OUTPUTS = (
 
 
 def ensure():
-    tree, fresh = get_or_create_tree(NAME, "ShaderNodeTree", VERSION)
-    if fresh:
-        add_interface(tree, INPUTS, OUTPUTS)
-        _build(tree)
-    return tree
+    return ensure_tree(NAME, "ShaderNodeTree", VERSION, INPUTS, OUTPUTS, _build)
 
 
 def _pair(b, node, first, second):

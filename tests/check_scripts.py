@@ -22,3 +22,10 @@ def run_check(script, *args, cwd=ROOT, env=None, timeout=300):
     line = next((ln for ln in r.stdout.splitlines() if ln.startswith(PREFIX)), None)
     assert line, f"{script} printed no RESULT line (exit {r.returncode}):\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
     return json.loads(line[len(PREFIX) :])
+
+
+def run_cli(*args, timeout=600):
+    """``python -m seawater_addon ARGS`` from the checkout, as a technical director runs it."""
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    cmd = [sys.executable, "-m", "seawater_addon", *map(str, args)]
+    return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env, timeout=timeout)

@@ -38,7 +38,7 @@ def debug_scene(sun_dir=(0.3, -0.4, 0.866), roughness=0.3, ior=1.333, size=48, i
     world = compat.new_world("black")
     world.node_tree.nodes["Background"].inputs["Color"].default_value = (0, 0, 0, 1)
     scene.world = world
-    render_setup.configure(scene, "CYCLES", samples=1, resolution=(size, size), file_format="EXR")
+    render_setup.configure(scene, "CYCLES", samples=1, resolution=(size, size), file_format="EXR", deterministic=True)
     scene.cycles.filter_width = 0.01  # one sample at the pixel centre, no blending
     scene.view_settings.view_transform = "Standard"
     return scene, mat, np.array(L)

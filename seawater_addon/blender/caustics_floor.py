@@ -19,7 +19,7 @@ from bpy.app.handlers import persistent
 from ..core import waves as W
 from ..core.caustics import caustics
 from ..core.params import SeaParams
-from . import images
+from . import images, sea_object, sun_link
 from .node_build import new_node
 from .shading import input_socket, output_socket
 
@@ -45,8 +45,9 @@ def _world(obj):
     return obj.matrix_basis if obj.parent is None else obj.matrix_world
 
 
-def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333, absorption=(0.0, 0.0, 0.0)):
-    """Give ``floor`` (a flat plane at its depth) a caustics image driven by the sea and sun.
+def attach(scene, floor, sea: SeaParams, tile=16.0, size=256, ior=1.333, absorption=(0.0, 0.0, 0.0)):
+    """Give ``floor`` (a flat plane at its depth) a caustics image driven by the sea and the
+    scene's linked sun (Scene.seawater.sun; no sun, no caustics).
 
     The image also carries the water's absorption on the sun's way down (Beer-Lambert per RGB
     channel along the mean refracted sun ray); the view's way up is the sea material's.
@@ -77,7 +78,6 @@ def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333, ab
     floor[KEY] = json.dumps(
         {
             "sea": asdict(sea),
-            "sun": sun.name,
             "tile": tile,
             "size": size,
             "ior": ior,
@@ -92,14 +92,14 @@ def attach(scene, floor, sea: SeaParams, sun, tile=16.0, size=256, ior=1.333, ab
 def update(floor, scene):
     cfg = json.loads(floor[KEY])
     sea = SeaParams(**cfg["sea"])
-    sun = scene.objects.get(cfg["sun"])
+    sun = sun_link.linked_sun(scene)
     img = bpy.data.images.get(cfg["image"])
-    if sun is None or img is None:
+    if img is None:
         return
-    L = np.array(_world(sun).col[2][:3])
+    L = np.array(_world(sun).col[2][:3]) if sun is not None else np.zeros(3)
     rgba = np.ones((cfg["size"], cfg["size"], 4), np.float32)
     if L[2] <= 0.01:
-        rgba[..., :3] = 0.0  # the sun is down: no caustics
+        rgba[..., :3] = 0.0  # the sun is down (or none is linked): no caustics
     else:
         t = W.sim_time(sea, scene.frame_current / (scene.render.fps / scene.render.fps_base))
         depth = max(-_world(floor).translation.z, 1e-3)
@@ -129,4 +129,4 @@ def sun_path(L, depth, ior):
 def on_frame_change(scene, depsgraph=None):
     for obj in scene.objects:
         if KEY in obj:
-            update(obj, scene)
+            sea_object.record_failure(obj, update, obj, scene)

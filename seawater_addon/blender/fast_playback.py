@@ -142,5 +142,7 @@ def update(obj, scene):
 @persistent
 def on_frame_change(scene, depsgraph=None):
     for obj in scene.objects:
-        if obj.type == "MESH" and obj.seawater.is_sea and obj.seawater.playback == "NUMPY":
-            update(obj, scene)
+        s = obj.seawater
+        # A sea in an error state is skipped until an edit makes it valid (update_sea clears it).
+        if obj.type == "MESH" and s.is_sea and s.playback == "NUMPY" and not s.error:
+            sea_object.record_failure(obj, update, obj, scene)

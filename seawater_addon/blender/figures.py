@@ -32,6 +32,7 @@ def render_figures(scene_files, out_dir, engines=("EEVEE", "CYCLES"), resolution
                 engine,
                 samples=samples or spec.render["samples"],
                 resolution=resolution or spec.render["resolution"],
+                deterministic=True,
             )
             res = batch.render_frames(
                 scene, [spec.render["frame_start"]], out_dir, spec.name, engine, overwrite=True, log=log

@@ -8,7 +8,6 @@ place, so modifiers and materials that use it keep working and no ``.001`` copy 
 from __future__ import annotations
 
 import bpy
-from bpy.app.handlers import persistent
 
 from ..nodes import node_groups
 
@@ -21,24 +20,18 @@ GROUPS = {
 def outdated():
     """Names of this add-on's node groups in the file that are older than this version."""
     key = node_groups.groups.VERSION_KEY
+    local = node_groups.groups.local_tree
     return [
-        name
-        for name, (version, _) in GROUPS.items()
-        if name in bpy.data.node_groups and bpy.data.node_groups[name].get(key, 0) < version
+        name for name, (version, _) in GROUPS.items() if local(name) is not None and local(name).get(key, 0) < version
     ]
 
 
 def migrate():
-    """Rebuild outdated groups, then re-derive every sea (its inputs may have changed)."""
-    from . import sea_object
-
+    """Rebuild outdated groups in place; returns their names (the seas using them must then be
+    re-derived: their inputs may have changed)."""
     names = outdated()
     for name in names:
         GROUPS[name][1]()
-    if names:
-        for obj in bpy.data.objects:
-            if sea_object.is_sea(obj):
-                sea_object.update_sea(obj)
     return names
 
 
@@ -50,7 +43,7 @@ def merge_duplicates():
     formulas = [f for f in vars(node_groups.optics).values() if isinstance(f, node_groups.groups.Formula)]
     versions = {**{name: v for name, (v, _) in GROUPS.items()}, **{f.name: f.version for f in formulas}}
     for base, version in versions.items():
-        main = bpy.data.node_groups.get(base)
+        main = node_groups.groups.local_tree(base)
         if main is None or main.get(key, 0) != version:
             continue
         for dup in [
@@ -61,9 +54,3 @@ def merge_duplicates():
                 removed.append(dup.name)
                 bpy.data.node_groups.remove(dup)
     return removed
-
-
-@persistent
-def on_load(_filepath=None):
-    migrate()
-    merge_duplicates()

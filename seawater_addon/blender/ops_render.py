@@ -3,12 +3,7 @@
 
 import bpy
 
-from . import render_setup
-
-
-def scene_sun(scene):
-    """The scene's first sun light object, or None."""
-    return next((o for o in scene.objects if isinstance(o.data, bpy.types.SunLight)), None)
+from . import render_setup, sun_link
 
 
 class SEAWATER_OT_setup_render(bpy.types.Operator):
@@ -26,7 +21,7 @@ class SEAWATER_OT_setup_render(bpy.types.Operator):
 
     def execute(self, context):
         render_setup.configure(
-            context.scene, self.engine, samples=self.samples, sun=scene_sun(context.scene), file_format=None
+            context.scene, self.engine, samples=self.samples, sun=sun_link.linked_sun(context.scene), file_format=None
         )
         self.report({"INFO"}, f"{self.engine} set up for the sea ({self.samples} samples)")
         return {"FINISHED"}

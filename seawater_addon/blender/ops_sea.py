@@ -4,7 +4,7 @@
 import bpy
 
 from ..core.params import SEA, ParameterError, SeaParams
-from . import sea_object, shading
+from . import render_setup, sea_object, shading, sun_link
 from .props import blender_property
 
 
@@ -33,6 +33,7 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
         return True
 
     def execute(self, context):
+        scene = context.scene
         try:
             params = SeaParams(
                 size=self.size,
@@ -42,14 +43,30 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
                 wind_speed=self.wind_speed,
                 seed=self.seed,
             )
-            obj = sea_object.create_sea(context.collection, params, material=shading.sea_material())
+            material = shading.sea_material(params, scene=scene)
+            obj = sea_object.create_sea(context.collection, params, material=material)
         except ParameterError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
+        obj.location = scene.cursor.location
+        notes = []
+        sun = sun_link.pick_sun(scene, context.active_object)
+        if sun is None:
+            sun = sun_link.add_sun(context.collection)
+            notes.append(f"added the sun {sun.name!r} for its highlight")
+        settings = scene.seawater  # pyright: ignore[reportAttributeAccessIssue]  registered by props
+        if settings.sun == sun:
+            sun_link.wire(scene)
+        else:
+            settings.sun = sun  # its update wires every sea material of the scene
+        notes += [f"turned on {what}" for what in render_setup.enable_preview(scene)]
         for o in context.selected_objects:
             o.select_set(False)
         obj.select_set(True)
         context.view_layer.objects.active = obj
+        self.report(
+            {"INFO"}, f"Added the sea {obj.name!r} following the sun {sun.name!r}" + "".join(f"; {n}" for n in notes)
+        )
         return {"FINISHED"}
 
 

@@ -6,8 +6,7 @@ from __future__ import annotations
 import bpy
 
 from ..core.params import SEA_SPECS
-from . import sea_bake, sea_object, shading
-from .ops_render import scene_sun
+from . import sea_bake, sea_object, shading, sun_link
 
 
 class _SeaWaterPanel:
@@ -100,16 +99,16 @@ class SEAWATER_PT_lighting(_SeaWaterPanel, bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.use_property_split = True
-        sun = scene_sun(context.scene)
+        scene = context.scene
+        layout.prop(scene.seawater, "sun")  # pyright: ignore[reportAttributeAccessIssue]  registered by props
+        sun = sun_link.linked_sun(scene)
         if sun is None:
-            layout.label(text="No sun light in the scene", icon="INFO")
-            return
-        layout.prop(sun, "rotation_euler", text="Sun Direction")
-        layout.prop(sun.data, "angle", text="Angular Size")
-        layout.prop(sun.data, "energy", text="Irradiance")
-        world = context.scene.world
-        if world is not None:
-            layout.prop(world, "name", text="Sky")
+            layout.label(text="No sun linked: the sea's highlight is off", icon="INFO")
+        else:
+            layout.prop(sun, "rotation_euler", text="Sun Direction")
+            layout.prop(sun.data, "angle", text="Angular Size")
+            layout.prop(sun.data, "energy", text="Irradiance")
+        layout.prop(scene, "world", text="Sky")
 
 
 class SEAWATER_PT_render(_SeaWaterPanel, bpy.types.Panel):

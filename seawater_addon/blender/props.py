@@ -4,6 +4,9 @@
 ``Object.seawater`` holds one sea's settings; ``Scene.seawater`` the scene-wide ones.
 """
 
+import sys
+import traceback
+
 import bpy
 
 from ..core import params as P
@@ -44,19 +47,21 @@ def _sea_changed(self, context):
         return
     from . import fast_playback, sea_object
 
-    if sea_object.update_sea(self.id_data) and self.playback == "NUMPY":
-        fast_playback.update(self.id_data, context.scene)
+    obj = self.id_data
+    if sea_object.record_failure(obj, sea_object.update_sea, obj) and self.playback == "NUMPY":
+        sea_object.record_failure(obj, fast_playback.update, obj, context.scene)
 
 
 def _playback_changed(self, context):
-    from . import fast_playback
+    from . import fast_playback, sea_object
 
     if not self.is_sea:
         return
+    obj = self.id_data
     if self.playback == "NUMPY":
-        fast_playback.enable(self.id_data)
+        sea_object.record_failure(obj, fast_playback.enable, obj)
     else:
-        fast_playback.disable(self.id_data)
+        sea_object.record_failure(obj, fast_playback.disable, obj)
 
 
 def _annotations(specs, update=None):
@@ -88,12 +93,34 @@ SEAWATER_PG_sea = type(
 )
 
 
+def _is_sun(_self, obj):
+    return isinstance(obj.data, bpy.types.SunLight)
+
+
+def _sun_changed(self, context):
+    from . import sun_link
+
+    # An update callback must not raise: a failure is reported on stderr.
+    try:
+        sun_link.wire(self.id_data)
+    except Exception:  # noqa: BLE001  reported, not hidden
+        print("seawater: could not link the sea's highlight to the sun:", file=sys.stderr)
+        traceback.print_exc()
+
+
 SEAWATER_PG_scene = type(
     "SEAWATER_PG_scene",
     (bpy.types.PropertyGroup,),
     {
-        "__doc__": "Scene-wide settings: the normal-map generator",
+        "__doc__": "Scene-wide settings: the sun the seas follow, the normal-map generator",
         "__annotations__": {
+            "sun": bpy.props.PointerProperty(
+                name="Sun",
+                description="The sun light whose direction, strength and colour drive the sea's highlight",
+                type=bpy.types.Object,
+                poll=_is_sun,
+                update=_sun_changed,
+            ),
             **{f"normal_map_{s.name}": blender_property(s) for s in NORMAL_MAP_SPECS},
             "normal_map_path": bpy.props.StringProperty(
                 name="File",

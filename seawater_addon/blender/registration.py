@@ -8,7 +8,6 @@ import bpy
 from . import (
     caustics_floor,
     fast_playback,
-    migrate,
     ops_bake,
     ops_normal_map,
     ops_presets,
@@ -16,6 +15,8 @@ from . import (
     ops_sea,
     panels,
     props,
+    sea_object,
+    sun_link,
 )
 
 MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, panels)
@@ -24,7 +25,8 @@ MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, pa
 HANDLERS = (
     (bpy.app.handlers.frame_change_post, fast_playback.on_frame_change),
     (bpy.app.handlers.frame_change_post, caustics_floor.on_frame_change),
-    (bpy.app.handlers.load_post, migrate.on_load),
+    (bpy.app.handlers.load_post, sea_object.on_load),
+    (bpy.app.handlers.depsgraph_update_post, sun_link.on_depsgraph_update),
 )
 
 

@@ -8,38 +8,56 @@ from .compat import EEVEE_ENGINE
 ENGINE_IDS = {"EEVEE": EEVEE_ENGINE, "CYCLES": "CYCLES"}
 
 
-def configure(scene, engine, samples=16, resolution=None, sun=None, file_format: str | None = "PNG"):
+def _eevee_ray_tracing(ee):
+    ee.use_raytracing = True  # reflections and refraction through the surface
+    ee.ray_tracing_method = "SCREEN"
+    rt = ee.ray_tracing_options
+    rt.resolution_scale = "1"
+    rt.screen_trace_quality = 1.0
+    rt.screen_trace_thickness = 2.0  # metres: refracted rays reach a floor a few metres down
+    rt.trace_max_roughness = 0.5
+    ee.use_shadows = True
+
+
+def enable_preview(scene):
+    """Turn on what EEVEE (the viewport's material preview too) needs to show the sea, when it
+    is off; returns what was turned on, for the artist to read."""
+    if scene.eevee.use_raytracing:
+        return []
+    _eevee_ray_tracing(scene.eevee)
+    return ["EEVEE ray tracing (the sea's reflections and refraction)"]
+
+
+def configure(
+    scene, engine, samples=16, resolution=None, sun=None, file_format: str | None = "PNG", deterministic=False
+):
     """Set what the sea needs and nothing else: engine, samples, ray tracing, shadows.
 
     ``resolution`` and ``file_format`` None leave the user's output settings alone.
+    ``deterministic`` is the batch renderer's: Cycles on the CPU, seed 0, no adaptive sampling
+    or denoising, so every process and farm worker writes the same bits. The panel's Cycles
+    Check leaves those choices to the artist.
     """
     scene.render.engine = ENGINE_IDS[engine]
     if resolution is not None:
         scene.render.resolution_x, scene.render.resolution_y = resolution
         scene.render.resolution_percentage = 100
     if engine == "EEVEE":
-        ee = scene.eevee
-        ee.taa_render_samples = samples
-        ee.use_raytracing = True  # reflections and refraction through the surface
-        ee.ray_tracing_method = "SCREEN"
-        rt = ee.ray_tracing_options
-        rt.resolution_scale = "1"
-        rt.screen_trace_quality = 1.0
-        rt.screen_trace_thickness = 2.0  # metres: refracted rays reach a floor a few metres down
-        rt.trace_max_roughness = 0.5
-        ee.use_shadows = True
+        scene.eevee.taa_render_samples = samples
+        _eevee_ray_tracing(scene.eevee)
     else:
         cy = scene.cycles
-        cy.device = "CPU"
         cy.samples = samples
-        cy.use_adaptive_sampling = False
-        cy.use_denoising = False
+        if deterministic:
+            cy.device = "CPU"
+            cy.use_adaptive_sampling = False
+            cy.use_denoising = False
+            cy.seed = 0
         cy.max_bounces = 8
         cy.glossy_bounces = 4
         cy.transmission_bounces = 8
         cy.caustics_reflective = False
         cy.caustics_refractive = False
-        cy.seed = 0
     if sun is not None:
         # Soft shadows from the sun's angular size: EEVEE jitters the shadow map over the disc,
         # Cycles samples the disc.

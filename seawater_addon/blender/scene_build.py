@@ -63,8 +63,9 @@ def _fill(scene, spec: SceneSpec):
     scene.world = _world(spec)
 
     if spec.sea_enabled:
-        mat = shading.sea_material(spec.sea, spec.shading, sun=sun, name=spec.name + " Sea", scene=scene)
+        mat = shading.sea_material(spec.sea, spec.shading, name=spec.name + " Sea", scene=scene)
         sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)
+    scene.seawater.sun = sun  # the artist's link: it wires the sea's highlight (sun_link)
     if spec.floor["enabled"]:
         floor = _floor(scene, spec)
         if spec.floor["caustics"]:
@@ -72,7 +73,6 @@ def _fill(scene, spec: SceneSpec):
                 scene,
                 floor,
                 spec.sea,
-                sun,
                 spec.floor["caustics_tile"],
                 spec.floor["caustics_size"],
                 spec.shading["ior"],
@@ -81,7 +81,13 @@ def _fill(scene, spec: SceneSpec):
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
     render_setup.configure(
-        scene, r["engine"], samples=r["samples"], resolution=r["resolution"], sun=sun, file_format=r["format"]
+        scene,
+        r["engine"],
+        samples=r["samples"],
+        resolution=r["resolution"],
+        sun=sun,
+        file_format=r["format"],
+        deterministic=True,
     )
     return scene
 

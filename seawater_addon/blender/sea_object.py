@@ -7,15 +7,18 @@ modifier inputs in place, so editing a setting never creates a new object or nod
 
 from __future__ import annotations
 
+import sys
+import traceback
 from typing import cast
 
 import bpy
 import numpy as np
+from bpy.app.handlers import persistent
 
 from ..core import waves as W
-from ..core.params import SEA_SPECS, SeaParams, check_grid_fits
+from ..core.params import SEA_SPECS, ParameterError, SeaParams, check_grid_fits
 from ..nodes import node_groups
-from . import compat
+from . import compat, migrate, shading
 
 sea_group = node_groups.sea
 MODIFIER = "SeaWater"
@@ -101,13 +104,29 @@ def set_material(obj, material):
     obj.update_tag()
 
 
-def update_sea(obj):
-    """Re-derive the sea from its settings; a bad combination is kept as ``error``."""
-    from ..core.params import ParameterError
+def record_failure(obj, fn, *args):
+    """Run ``fn(*args)`` for the sea ``obj`` from a handler or an update callback, where an
+    exception must not escape: a failure is kept in ``obj.seawater.error`` (the panel shows it)
+    and returns None."""
+    try:
+        return fn(*args)
+    except ParameterError as e:
+        obj.seawater.error = str(e)  # pyright: ignore[reportAttributeAccessIssue]  registered by props
+    except Exception as e:  # noqa: BLE001  not hidden: shown in the panel with its type
+        obj.seawater.error = f"{type(e).__name__}: {e}"  # pyright: ignore[reportAttributeAccessIssue]
+    return None
 
+
+def update_sea(obj):
+    """Re-derive the sea from its settings (the wave table and modifier inputs, the material's
+    detail map, its tiling and scroll, the foam patches); a bad combination is kept as ``error``."""
     try:
         params = params_of(obj)
         apply_params(obj, params)
+        material = obj.active_material
+        if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
+            scene = obj.users_scene[0] if obj.users_scene else bpy.context.scene
+            shading.derive_material(material, params, scene)
     except ParameterError as e:
         obj.seawater.error = str(e)
         return False
@@ -118,8 +137,6 @@ def update_sea(obj):
 def create_sea(collection, params: SeaParams, name: str = "Sea", material=None):
     """A new sea object linked into ``collection``; nothing is created if params are bad."""
     check_grid_fits(params.resolution, params.resolution)
-    from . import migrate
-
     migrate.merge_duplicates()  # seas appended from other files bring their own group copies
     tree = sea_group.ensure()
     mesh = bpy.data.meshes.new(name + " Waves")
@@ -169,3 +186,20 @@ def evaluated_attribute(obj, name, depsgraph=None):
         return out
     finally:
         ev.to_mesh_clear()
+
+
+@persistent
+def on_load(_filepath=None):
+    """After a file loads: rebuild older node groups in place, re-derive the seas using them,
+    fold appended group copies into the current ones."""
+    # A load handler must not raise (Blender would print a traceback and go on half-done):
+    # the failure is reported on stderr, the file stays as it was saved.
+    try:
+        if migrate.migrate():
+            for obj in bpy.data.objects:
+                if is_sea(obj):
+                    update_sea(obj)
+        migrate.merge_duplicates()
+    except Exception:  # noqa: BLE001  reported, not hidden
+        print("seawater: could not bring this file's sea node groups up to date:", file=sys.stderr)
+        traceback.print_exc()

@@ -4,12 +4,13 @@ and the sun (through drivers, so moving the sun moves the highlight without Pyth
 
 from __future__ import annotations
 
+import hashlib
 import math
 
 import bpy
 import numpy as np
 
-from ..core import normalmap
+from ..core import detail_layers, normalmap
 from ..core import waves as W
 from ..core.params import SHADING_SPECS, SeaParams, defaults
 from ..nodes import node_groups
@@ -105,7 +106,7 @@ def apply_shading(material, shading: dict, only=None):
         nmap.inputs["Strength"].default_value = shading["normal_map_strength"]
 
 
-def detail_image(sea: SeaParams, shading: dict):
+def detail_image(sea: SeaParams, shading: dict, name=DETAIL_IMAGE):
     """The sea-detail normal map: the spectrum's waves shorter than the geometry's."""
     k_min = 2.0 * np.pi / sea.shortest_geometry_wavelength  # the map starts where the grid stops
     pixels = normalmap.detail_normal_map(
@@ -118,7 +119,39 @@ def detail_image(sea: SeaParams, shading: dict):
         sea.seed,
         sea.depth,
     )
-    return images.data_image_from_pixels(DETAIL_IMAGE, pixels)
+    img = images.data_image_from_pixels(name, pixels)
+    img[MAP_KEY] = detail_layers.map_key(sea, shading["detail_tile"], shading["detail_size"])
+    return img
+
+
+MAP_KEY = "seawater_map_key"  # on a detail map: what its pixels were made from
+DETAIL_TILE, DETAIL_SIZE = "seawater_detail_tile", "seawater_detail_size"  # on a sea material
+
+
+def derive_material(material, sea: SeaParams, scene):
+    """Everything of a sea material that follows from the sea's settings: the detail map (made
+    again only when its inputs changed), its layers' tiling and scroll, the foam patches' scale.
+    Called when the material is made and on every edit of the sea (sea_object.update_sea)."""
+    nt = material.node_tree
+    tile, size = material[DETAIL_TILE], material[DETAIL_SIZE]
+    texs = [nt.nodes[f"Detail Texture {i}"] for i in range(len(detail_layers.LAYERS))]
+    key = detail_layers.map_key(sea, tile, size)
+    if texs[0].image is None or texs[0].image.get(MAP_KEY) != key:
+        # Seas with the same spectrum share one map; another spectrum gets its own.
+        name = f"{DETAIL_IMAGE} {hashlib.sha1(key.encode()).hexdigest()[:8]}"
+        img = bpy.data.images.get((name, None))
+        if img is None or img.get(MAP_KEY) != key:
+            img = detail_image(sea, {"detail_tile": tile, "detail_size": size}, name=name)
+        for tex in texs:
+            tex.image = img
+    for i, layer in enumerate(detail_layers.detail_layers(sea, tile)):
+        mapping = nt.nodes[f"Detail Layer {i}"]
+        mapping.inputs["Scale"].default_value = (layer.tiles, layer.tiles, 1.0)
+        loc = mapping.inputs["Location"]
+        loc.driver_remove("default_value")
+        for axis, rate in enumerate(layer.uv_per_second):
+            _time_driver(loc, axis, -rate, sea, scene)
+    nt.nodes[FOAM_TEXTURE].inputs["Scale"].default_value = sea.size / FOAM_TEXTURE_SIZE
 
 
 def _link(nt, a, b):
@@ -130,7 +163,7 @@ FOAM_TEXTURE_SIZE = 1.5  # metres: the bubble patches' size
 FOAM_TEXTURE_CONTRAST = 0.7  # 0: flat foam; 1: the thinnest patches vanish
 
 
-def _foam_texture(nt, amount, sea_size):
+def _foam_texture(nt, amount):
     """The foam coverage broken into patches: amount x (1 - contrast (1 - noise)), the noise in
     UV space (it rides on the displaced surface, like the foam) at FOAM_TEXTURE_SIZE metres."""
     uv = new_node(nt, "ShaderNodeUVMap")
@@ -139,7 +172,7 @@ def _foam_texture(nt, amount, sea_size):
     noise = new_node(nt, "ShaderNodeTexNoise")
     noise.name = noise.label = FOAM_TEXTURE
     noise.location = (-500, -450)
-    noise.inputs["Scale"].default_value = sea_size / FOAM_TEXTURE_SIZE
+    # its Scale (patches of FOAM_TEXTURE_SIZE metres over the sea) is set by derive_material
     noise.inputs["Detail"].default_value = 6.0
     noise.inputs["Roughness"].default_value = 0.6
     _link(nt, uv.outputs["UV"], noise.inputs["Vector"])
@@ -188,33 +221,25 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     foam = new_node(nt, "ShaderNodeAttribute")
     foam.attribute_name = node_groups.sea.ATTR_FOAM
     foam.location = (-200, -300)
-    _link(nt, _foam_texture(nt, foam.outputs["Fac"], sea.size), group.inputs["Foam Amount"])
+    _link(nt, _foam_texture(nt, foam.outputs["Fac"]), group.inputs["Foam Amount"])
 
-    # Detail normals: two layers of the tileable map scrolled along the wind at the phase
-    # speed of the map's longest wave, at two scales, averaged before decoding.
+    # Detail normals: layers of the tileable map (core.detail_layers), averaged before decoding;
+    # their tiling and scroll follow the sea's settings (derive_material).
     uv = new_node(nt, "ShaderNodeUVMap")
     uv.uv_map = node_groups.sea.UV_MAP
     uv.location = (-900, 200)
-    img = detail_image(sea, shading)
-    tiles = sea.size / shading["detail_tile"]
-    speed = float(W.phase_speed(2.0 * np.pi / sea.shortest_geometry_wavelength, sea.depth))
-    wind = math.radians(sea.wind_direction)
+    mat[DETAIL_TILE], mat[DETAIL_SIZE] = float(shading["detail_tile"]), int(shading["detail_size"])
     mix = new_node(nt, "ShaderNodeMix")
     mix.data_type = "RGBA"
     input_socket(mix, "Factor_Float").default_value = 0.5
     mix.location = (-200, 200)
-    for i, (scale, rate) in enumerate(((1.0, 1.0), (1.618, 0.786))):
+    for i in range(len(detail_layers.LAYERS)):
         mapping = new_node(nt, "ShaderNodeMapping")
         mapping.name = f"Detail Layer {i}"
         mapping.location = (-700, 300 - 300 * i)
-        mapping.inputs["Scale"].default_value = (tiles * scale, tiles * scale, 1.0)
         _link(nt, uv.outputs["UV"], mapping.inputs["Vector"])
-        # UV offset per second along the wind: speed / tile, scaled with the layer.
-        uv_rate = speed * rate / shading["detail_tile"] * scale
-        for axis, comp in ((0, math.cos(wind)), (1, math.sin(wind))):
-            _time_driver(mapping.inputs["Location"], axis, -uv_rate * comp, scene or bpy.context.scene)
         tex = new_node(nt, "ShaderNodeTexImage")
-        tex.image = img
+        tex.name = f"Detail Texture {i}"
         tex.interpolation = "Linear"
         tex.extension = "REPEAT"
         tex.location = (-450, 300 - 300 * i)
@@ -228,6 +253,7 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     _link(nt, output_socket(mix, "Result_Color"), nmap.inputs["Color"])
     _link(nt, nmap.outputs["Normal"], group.inputs["Normal"])
 
+    derive_material(mat, sea, scene or bpy.context.scene)
     apply_shading(mat, shading)
     # Cycles: the highlight is emission, but the sea must not become a mesh light of a million
     # triangles (that doubled the render time); it shows the emission without sampling it.
@@ -237,21 +263,26 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     mat.use_raytrace_refraction = True
     if sun is not None:
         follow_sun(mat, sun)
+    else:
+        group.inputs["Sun Irradiance"].default_value = 0.0  # no sun, no highlight (no phantom zenith sun)
     return mat
 
 
-def _time_driver(socket, index, per_second, scene):
-    """socket.default_value[index] = scene seconds * per_second (a Python-free driver)."""
+def _time_driver(socket, index, per_second, sea: SeaParams, scene):
+    """socket.default_value[index] = the sea's simulation seconds * per_second (a Python-free
+    driver; unwrapped: a looping layer moves whole tiles per loop, see core.detail_layers)."""
     fc = socket.driver_add("default_value", index)
     drv = fc.driver
     drv.type = "SCRIPTED"
-    var = drv.variables.new()
-    var.name = "fps"
-    var.type = "SINGLE_PROP"
-    var.targets[0].id_type = "SCENE"
-    var.targets[0].id = scene
-    var.targets[0].data_path = "render.fps"
-    drv.expression = f"frame / fps * {per_second:.9g}"
+    for name in ("fps", "fps_base"):
+        var = drv.variables.new()
+        var.name = name
+        var.type = "SINGLE_PROP"
+        var.targets[0].id_type = "SCENE"
+        var.targets[0].id = scene
+        var.targets[0].data_path = f"render.{name}"
+    seconds = "frame * fps_base / fps"  # scene seconds, as core.waves.sim_time takes them
+    drv.expression = f"({seconds} * {sea.time_scale:.9g} + {sea.time_offset:.9g}) * {per_second:.9g}"
     return fc
 
 
@@ -285,9 +316,22 @@ def follow_sun(material, sun):
         _prop_driver(node.inputs["Sun Color"], i, sun, f"data.color[{i}]")
     _prop_driver(node.inputs["Sun Irradiance"], None, sun, "data.energy")
     # The highlight is the material's Eq. 5; keep the lamp out of glossy rays (Cycles)
-    # and out of specular lighting (EEVEE) so it is not counted twice.
+    # and out of specular lighting (EEVEE) so it is not counted twice (release_sun undoes it).
+    if TAKEN not in sun:
+        sun[TAKEN] = [float(sun.visible_glossy), float(sun.data.specular_factor)]
     sun.visible_glossy = False
     sun.data.specular_factor = 0.0
+
+
+TAKEN = "seawater_highlight"  # on a sun whose own specular the sea's highlight replaces
+
+
+def release_sun(sun):
+    """Give a sun that no sea follows any more its own specular back."""
+    glossy, specular = sun[TAKEN]
+    sun.visible_glossy = bool(glossy)
+    sun.data.specular_factor = specular
+    del sun[TAKEN]
 
 
 def _prop_driver(socket, index, obj, path):

@@ -1,5 +1,6 @@
 """Run in a fresh process without the add-on: open a saved .blend and render it with Cycles."""
 
+import json
 import sys
 
 import bpy
@@ -12,4 +13,4 @@ bpy.context.window_manager  # noqa: B018
 scene.frame_set(scene.frame_start)
 bpy.ops.render.render(scene=scene.name)
 bpy.data.images["Render Result"].save_render(out, scene=scene)
-print("RENDERED", out)
+print("RESULT " + json.dumps({"rendered": out}))

@@ -50,7 +50,7 @@ def test_a_packed_bake_plays_from_the_saved_file(scene, sea, tmp_path):
     scene.frame_set(4)
     want = sea_object.evaluated_positions(sea).copy()
     path = tmp_path / "baked.blend"
-    bpy.ops.wm.save_as_mainfile(filepath=str(path), copy=True)
+    bpy.data.libraries.write(str(path), {sea})  # the sea and what it uses, not the session's other tests
     size = path.stat().st_size
     assert size < bake_plan.bake_bytes(24, 6) + 2 * 2**20  # the estimate bounds the bake (+ the file)
     bpy.ops.seawater.free_bake()

@@ -50,7 +50,7 @@ def test_floor_caustics_conserve_the_transmitted_flux_and_move(built):
     assert np.allclose(rgb / down, (rgb / down)[..., :1], rtol=1e-4, atol=1e-6)  # one pattern, tinted
     a = rgb[..., 0] / down[0]
     sea = SeaParams(**cfg["sea"])
-    sun = np.array(caustics_floor._world(scene.objects[cfg["sun"]]).col[2][:3])
+    sun = np.array(caustics_floor._world(scene.seawater.sun).col[2][:3])  # the scene's linked sun
     assert sun[2] == pytest.approx(np.sin(np.radians(70.0)), abs=1e-6)
     ws = caustics_floor.caustic_waves(sea, cfg["tile"], cfg["size"])
     assert a.std() > 0.02

@@ -1,11 +1,8 @@
 """The command line as a technical director runs it: exit codes, messages, files."""
 
-import os
-import subprocess
-import sys
-
 import numpy as np
 import pytest
+from check_scripts import run_cli
 
 from seawater_addon.blender import images
 
@@ -13,15 +10,7 @@ pytestmark = pytest.mark.slow
 
 
 def run(root, *args, timeout=600):
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    return subprocess.run(
-        [sys.executable, "-m", "seawater_addon", *map(str, args)],
-        cwd=root,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        env=env,
-    )
+    return run_cli(*args, timeout=timeout)
 
 
 def one_line_error(r, fragment):

@@ -1,13 +1,9 @@
 """The same seed and settings give bit-identical meshes, maps and Cycles images across processes;
 a different seed gives a different sea (so the comparison can fail)."""
 
-import json
-import os
-import subprocess
-import sys
-
 import numpy as np
 import pytest
+from check_scripts import run_check
 
 from seawater_addon.blender import images
 
@@ -33,18 +29,7 @@ def run(root, tmp_path, seed, tag):
     scene = tmp_path / f"{tag}.toml"
     scene.write_text(SCENE.format(seed=seed))
     png = tmp_path / f"{tag}.png"
-    env = {**os.environ, "PYTHONUNBUFFERED": "1", "PYTHONPATH": str(root)}
-    r = subprocess.run(
-        [sys.executable, str(root / "tests" / "blender" / "determinism_check.py"), str(scene), str(png)],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=300,
-    )
-    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
-    assert line, r.stdout[-2000:] + r.stderr[-2000:]
-    return json.loads(line[len("RESULT ") :]), images.read_image(png)
+    return run_check("determinism_check.py", scene, png, cwd=tmp_path), images.read_image(png)
 
 
 def test_same_seed_same_bits_across_processes(root, tmp_path, reliability):

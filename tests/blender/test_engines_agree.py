@@ -34,7 +34,7 @@ def test_default_scene_eevee_matches_cycles(root, tmp_path):
     px = {}
     try:
         for engine, samples in (("EEVEE", 4), ("CYCLES", 32)):
-            render_setup.configure(scene, engine, samples=samples, resolution=(160, 90))
+            render_setup.configure(scene, engine, samples=samples, resolution=(160, 90), deterministic=True)
             path = Path(tmp_path) / f"{engine}.png"
             batch.render_still(scene, path)
             px[engine] = images.read_image(path)

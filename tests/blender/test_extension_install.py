@@ -1,13 +1,12 @@
 """The built zip validates, installs into an isolated user folder, enables, and cleans up."""
 
-import json
-import os
 import subprocess
 import sys
 import zipfile
 from pathlib import Path
 
 import pytest
+from check_scripts import run_check
 
 pytestmark = pytest.mark.slow
 
@@ -37,18 +36,9 @@ def test_zip_holds_the_addon_and_node_groups_only(built_zip):
 
 
 def test_install_enable_disable_reenable(built_zip, tmp_path, root):
-    env = {**os.environ, "BLENDER_USER_RESOURCES": str(tmp_path / "user")}
-    r = subprocess.run(
-        [sys.executable, str(root / "tests" / "blender" / "install_check.py"), str(built_zip)],
-        capture_output=True,
-        text=True,
-        env=env,
-        cwd=tmp_path,
-        timeout=300,
-    )
-    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
-    assert line, r.stdout[-3000:] + r.stderr[-3000:]
-    res = json.loads(line[len("RESULT ") :])
+    # The installed zip, not the checkout: no PYTHONPATH to the repository.
+    env = {"BLENDER_USER_RESOURCES": str(tmp_path / "user"), "PYTHONPATH": ""}
+    res = run_check("install_check.py", built_zip, env=env, cwd=tmp_path)
     assert res["enabled"]
     inst = res["installed"]
     assert {"add_sea", "generate_normal_map", "update_sea"} <= set(inst["operators"])

@@ -1,12 +1,8 @@
 """Saved files render the same sea without the add-on, bit for bit in Cycles."""
 
-import os
-import subprocess
-import sys
-
 import numpy as np
 import pytest
-from check_scripts import run_check
+from check_scripts import run_check, run_cli
 
 from seawater_addon.blender import compat, images
 
@@ -30,37 +26,11 @@ def test_saved_blend_renders_identically_without_the_addon(root, tmp_path, relia
     scene = tmp_path / "saved.toml"
     scene.write_text(SCENE)
     blend = tmp_path / "saved.blend"
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "seawater_addon",
-            "render",
-            str(scene),
-            "--out",
-            str(tmp_path / "a"),
-            "--save-blend",
-            str(blend),
-        ],
-        cwd=root,
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=300,
-    )
+    r = run_cli("render", scene, "--out", tmp_path / "a", "--save-blend", blend)
     assert r.returncode == 0, r.stdout + r.stderr
     first = tmp_path / "a" / "saved_cycles_0012.png"
     second = tmp_path / "b.png"
-    r = subprocess.run(
-        [sys.executable, str(root / "tests" / "blender" / "reload_render.py"), str(blend), str(second)],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=300,
-    )
-    assert "RENDERED" in r.stdout, r.stdout[-2000:] + r.stderr[-2000:]
+    run_check("reload_render.py", blend, second, cwd=tmp_path)  # a fresh Blender without the add-on
     a, b = images.read_image(first), images.read_image(second)
     assert a.std() > 0.02
     assert np.array_equal(a, b)
@@ -72,44 +42,16 @@ def test_save_blend_never_overwrites(root, tmp_path):
     scene.write_text(SCENE)
     blend = tmp_path / "s.blend"
     blend.write_bytes(b"the artist's work")
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "seawater_addon",
-            "render",
-            str(scene),
-            "--out",
-            str(tmp_path),
-            "--save-blend",
-            str(blend),
-        ],
-        cwd=root,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    r = run_cli("render", scene, "--out", tmp_path, "--save-blend", blend)
     assert r.returncode == 2 and "--save-blend" in r.stderr and "exists" in r.stderr
     assert blend.read_bytes() == b"the artist's work"
 
 
 def test_a_file_from_an_older_version_is_migrated_on_load(root, tmp_path, reliability):
-    import json
 
     from seawater_addon.nodes import node_groups
 
-    env = {**os.environ, "PYTHONPATH": str(root)}
-    r = subprocess.run(
-        [sys.executable, str(root / "tests" / "blender" / "old_file_check.py"), str(tmp_path / "old.blend")],
-        cwd=root,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=env,
-    )
-    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
-    assert line, r.stdout[-2000:] + r.stderr[-2000:]
-    res = json.loads(line[7:])
+    res = run_check("old_file_check.py", tmp_path / "old.blend")
     assert res["versions"] == [node_groups.sea.VERSION, node_groups.surface.VERSION]
     assert not any(name.endswith(".001") for name in res["groups"])
     assert res["max_error"] < 1e-6
@@ -131,21 +73,7 @@ def test_a_file_saved_in_5_0_opens_migrated_and_renders_like_a_scene_made_here(r
         node_groups.sea.NAME: node_groups.sea.VERSION,
         node_groups.surface.NAME: node_groups.surface.VERSION,
     }
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "seawater_addon",
-            "render",
-            str(data / f"{SAVED_IN_5_0}.toml"),
-            "--out",
-            str(tmp_path / "made"),
-        ],
-        cwd=root,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    r = run_cli("render", data / f"{SAVED_IN_5_0}.toml", "--out", tmp_path / "made")
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     (made,) = (tmp_path / "made").glob("*.png")
     a, b = images.read_image(tmp_path / "opened.png"), images.read_image(made)
@@ -157,20 +85,8 @@ def test_a_file_saved_in_5_0_opens_migrated_and_renders_like_a_scene_made_here(r
 
 
 def test_a_250_frame_render_keeps_memory_flat(root, tmp_path, reliability):
-    import json
 
-    env = {**os.environ, "PYTHONPATH": str(root)}
-    r = subprocess.run(
-        [sys.executable, str(root / "tests" / "blender" / "memory_check.py"), str(tmp_path)],
-        cwd=root,
-        capture_output=True,
-        text=True,
-        timeout=600,
-        env=env,
-    )
-    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
-    assert line, r.stdout[-2000:] + r.stderr[-2000:]
-    res = json.loads(line[7:])
+    res = run_check("memory_check.py", tmp_path, timeout=600)
     assert res["written"] == 250 and res["failed"] == 0
     grow = res["rss"]["250"] - res["rss"]["10"]
     print(f"RSS at frame 10: {res['rss']['10']:.0f} MiB, at 250: {res['rss']['250']:.0f} MiB")

@@ -27,7 +27,7 @@ def _foam_scene():
     cam.location = (0.0, 0.0, 30.0)
     scene.collection.objects.link(cam)
     scene.camera = cam
-    render_setup.configure(scene, "CYCLES", samples=1, resolution=(48, 48), file_format="EXR")
+    render_setup.configure(scene, "CYCLES", samples=1, resolution=(48, 48), file_format="EXR", deterministic=True)
     scene.cycles.filter_width = 0.01
     scene.view_settings.view_transform = "Standard"
     return scene, sea, mat

@@ -36,6 +36,19 @@ def _names_it(err, prop):
     return prop.identifier in msg
 
 
+def _names_a_parameter(msg, known):
+    """An error of ours: "<parameter>: expected <range>, got <value>", or for a combination
+    "<parameter>: <why>; raise <parameter> or <parameter>" (a grid too coarse for its band)."""
+    name, sep, rest = msg.partition(": ")
+    if not sep or name not in known:
+        return False
+    return "expected" in rest or ("; raise " in rest and all(w in known for w in _raised(rest)))
+
+
+def _raised(rest):
+    return rest.split("; raise ", 1)[1].replace(" or ", " ").split()
+
+
 def _counts():
     return {k: len(getattr(bpy.data, k)) for k in ("objects", "meshes", "node_groups", "materials", "images")}
 
@@ -75,7 +88,9 @@ def test_every_operator_property_at_invalid_values(sea, reliability):
                     continue
                 except RuntimeError as e:  # our self.report: the message names a parameter
                     msg = str(e)
-                    assert (msg.startswith("Error: ") and ": expected" in msg) or "raise" in msg, msg
+                    assert msg.startswith("Error: "), msg
+                    known = {*SEA, *(p.identifier for p in _props(rna)), "frame range"}
+                    assert _names_a_parameter(msg[len("Error: ") :].strip(), known), msg
                     assert "Traceback" not in msg, msg
                     errors += 1
                     assert _counts() == before, (op.idname(), prop.identifier, value)
@@ -110,9 +125,7 @@ def test_every_sea_setting_at_invalid_values_keeps_the_last_good_sea(sea, reliab
             pos = sea_object.evaluated_positions(sea)
             assert np.isfinite(pos).all(), (prop.identifier, value)
             if sea.seawater.error:  # refused: the message names a parameter and its range
-                assert ": " in sea.seawater.error and (
-                    "expected" in sea.seawater.error or "raise" in sea.seawater.error
-                )
+                assert _names_a_parameter(sea.seawater.error, SEA), sea.seawater.error
                 assert pos.shape == good.shape
             else:
                 spec.check(now)  # accepted values are clamped into the documented range

@@ -49,6 +49,18 @@ def test_setup_render_touches_only_what_the_sea_needs(sea, scene):
     assert scene.render.image_settings.file_format == "JPEG"
 
 
+def test_cycles_check_keeps_the_artists_sampling_choices(sea, scene):
+    # Seed, denoising and adaptive sampling are the batch renderer's determinism, not the panel's.
+    cy = scene.cycles
+    cy.seed, cy.use_denoising, cy.use_adaptive_sampling = 7, True, True
+    try:
+        assert bpy.ops.seawater.setup_render(engine="CYCLES", samples=24) == {"FINISHED"}
+        assert (cy.seed, cy.use_denoising, cy.use_adaptive_sampling) == (7, True, True)
+        assert cy.samples == 24 and cy.transmission_bounces == 8  # what the sea needs is set
+    finally:
+        cy.seed, cy.use_denoising, cy.use_adaptive_sampling = 0, False, False
+
+
 def test_generate_normal_map_operator_defaults_edges_and_files(scene, tmp_path):
     s = scene.seawater
     s.normal_map_size, s.normal_map_path = 64, ""

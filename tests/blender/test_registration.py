@@ -4,7 +4,7 @@ import bpy
 import pytest
 
 import seawater_addon
-from seawater_addon.blender import panels, registration, sea_object
+from seawater_addon.blender import panels, sea_object
 from seawater_addon.core.params import SeaParams
 
 
@@ -15,7 +15,11 @@ def registered_names():
 def our_handlers():
     return [
         h
-        for hs in (bpy.app.handlers.frame_change_post, bpy.app.handlers.load_post)
+        for hs in (
+            bpy.app.handlers.frame_change_post,
+            bpy.app.handlers.load_post,
+            bpy.app.handlers.depsgraph_update_post,
+        )
         for h in hs
         if h.__module__.startswith("seawater_addon")
     ]
@@ -26,7 +30,7 @@ def test_register_unregister_cycles_leave_nothing_behind(reliability):
     assert "SEAWATER_PT_main" in classes
     groups = len(bpy.data.node_groups)
     ours = our_handlers()
-    assert len(ours) == 3  # fast playback, floor caustics, migration on load
+    assert len(ours) == 4  # fast playback, floor caustics, migration on load, the sun's link
     for _ in range(100):
         seawater_addon.unregister()
         try:
@@ -135,4 +139,8 @@ def test_buttons_say_why_they_are_greyed_out(scene):
     scene.collection.objects.link(bpy.data.objects.new("plain", bpy.data.meshes.new("plain")))
     bpy.context.view_layer.objects.active = scene.objects["plain"]
     assert not bpy.ops.seawater.update_sea.poll()
-    assert registration.all_classes()
+    # Blender shows the poll message on the greyed-out button and puts it in the refusal.
+    with pytest.raises(RuntimeError, match="The active object is not a sea"):
+        bpy.ops.seawater.update_sea()
+    with pytest.raises(RuntimeError, match="The active object is not a sea"):
+        bpy.ops.seawater.bake_sea()

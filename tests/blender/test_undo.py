@@ -1,28 +1,13 @@
 """Undo and redo after every operator restore the scene (in a fresh process: undo reloads data)."""
 
-import json
-import os
-import subprocess
-import sys
-
 import pytest
+from check_scripts import run_check
 
 pytestmark = pytest.mark.slow
 
 
 def test_undo_and_redo_after_every_operator(root, tmp_path, reliability):
-    env = {**os.environ, "PYTHONUNBUFFERED": "1", "PYTHONPATH": str(root)}
-    r = subprocess.run(
-        [sys.executable, str(root / "tests" / "blender" / "undo_check.py")],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=300,
-    )
-    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
-    assert line, r.stdout[-2000:] + r.stderr[-2000:]
-    steps = json.loads(line[len("RESULT ") :])
+    steps = run_check("undo_check.py", cwd=tmp_path)
     assert len(steps) == 8
     for s in steps:
         assert s["changed"], f"{s['step']} changed nothing, so undo proves nothing"

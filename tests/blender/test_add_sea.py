@@ -1,0 +1,36 @@
+"""Add Sea as an artist presses it: at the 3D cursor, with the preview EEVEE needs turned on."""
+
+import bpy
+import pytest
+
+
+@pytest.fixture
+def artist_scene(scene):
+    before = (tuple(scene.cursor.location), scene.eevee.use_raytracing)
+    yield scene
+    scene.cursor.location, scene.eevee.use_raytracing = before
+    scene.seawater.sun = None
+
+
+def test_add_sea_lands_at_the_3d_cursor(artist_scene):
+    artist_scene.cursor.location = (12.0, -3.0, 1.5)
+    assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+    assert tuple(bpy.context.active_object.location) == (12.0, -3.0, 1.5)
+
+
+def test_add_sea_turns_on_what_the_eevee_preview_needs(artist_scene):
+    # Without ray tracing EEVEE shows no reflections or refraction on the sea (Cycles does).
+    artist_scene.eevee.use_raytracing = False
+    assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+    assert artist_scene.eevee.use_raytracing
+    assert artist_scene.eevee.ray_tracing_options.screen_trace_thickness == pytest.approx(2.0)
+
+
+def test_add_sea_says_what_it_turned_on_and_which_sun_it_follows(artist_scene, capfd):
+    for o in [o for o in artist_scene.objects if o.type == "LIGHT" and o.data.type == "SUN"]:
+        artist_scene.collection.objects.unlink(o)
+    artist_scene.eevee.use_raytracing = False
+    assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+    out = capfd.readouterr()
+    said = out.out + out.err
+    assert "added the sun" in said and "turned on EEVEE ray tracing" in said, said

@@ -1,0 +1,79 @@
+"""One sea, one state: an edit of a sea setting reaches its material exactly as a sea created
+fresh with the final settings has it (detail map, its tiling and scroll, the foam patches)."""
+
+from dataclasses import replace
+
+import bpy
+import numpy as np
+import pytest
+
+from seawater_addon.blender import sea_object, shading
+from seawater_addon.core.params import SeaParams
+
+BASE = SeaParams(resolution=32, waves=8)
+
+
+def make_sea(scene, params):
+    """What Add Sea does: the material from the settings, then the sea."""
+    return sea_object.create_sea(scene.collection, params, material=shading.sea_material(params, scene=scene))
+
+
+def material_state(obj):
+    nt = obj.active_material.node_tree
+    img = nt.nodes["Detail Texture 0"].image
+    pixels = np.empty(len(img.pixels), np.float32)
+    img.pixels.foreach_get(pixels)
+    layers = []
+    for i in range(2):
+        mapping = nt.nodes[f"Detail Layer {i}"]
+        drivers = [
+            fc.driver.expression
+            for fc in nt.animation_data.drivers
+            if fc.data_path == f'nodes["{mapping.name}"].inputs[1].default_value'
+        ]
+        layers.append((tuple(round(c, 9) for c in mapping.inputs["Scale"].default_value), sorted(drivers)))
+    foam = nt.nodes[shading.FOAM_TEXTURE].inputs["Scale"].default_value
+    return {"layers": layers, "foam": round(foam, 9), "image": (tuple(img.size), pixels.tobytes())}
+
+
+@pytest.mark.parametrize(
+    ("field", "value"),
+    [
+        ("size", 800.0),
+        ("wind_direction", 90.0),
+        ("wind_speed", 14.0),
+        ("time_scale", 0.0),
+        ("loop_period", 20.0),
+        ("spectrum", "PIERSON_MOSKOWITZ"),
+        ("seed", 9),
+        ("depth", 2.0),
+    ],
+)
+def test_an_edit_reaches_the_material_like_a_fresh_sea(scene, field, value):
+    edited = make_sea(scene, BASE)
+    before = material_state(edited)
+    setattr(edited.seawater, field, value)  # as the panel does: the property's update
+    assert edited.seawater.error == ""
+    fresh = make_sea(scene, replace(BASE, **{field: value}))
+    after = material_state(edited)
+    assert after == material_state(fresh)
+    assert after != before  # the edit changed something the material shows
+    assert np.array_equal(sea_object.evaluated_positions(edited), sea_object.evaluated_positions(fresh))
+
+
+def location_at(obj, frame):
+    bpy.context.scene.frame_set(frame)
+    return np.array(obj.active_material.node_tree.nodes["Detail Layer 0"].inputs["Location"].default_value[:2])
+
+
+def test_time_scale_0_freezes_the_detail_map_with_the_waves(scene):
+    sea = make_sea(scene, replace(BASE, time_scale=0.0))
+    assert np.array_equal(location_at(sea, 1), location_at(sea, 80))
+
+
+def test_a_looping_sea_loops_its_detail_map_too(scene):
+    sea = make_sea(scene, replace(BASE, loop_period=8.0))
+    fps = scene.render.fps / scene.render.fps_base
+    a, b = location_at(sea, 1), location_at(sea, 1 + round(8.0 * fps))
+    assert np.any(a != b)  # it moved ...
+    assert np.allclose(b - a, np.round(b - a), atol=1e-4)  # ... by whole tiles: no seam at the loop
