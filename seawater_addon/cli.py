@@ -8,10 +8,8 @@ whose frames did not all get written exits 1; success exits 0.
 from __future__ import annotations
 
 import argparse
-import os
 import shutil
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -183,13 +181,9 @@ def _check_out_dir(out: Path):
         raise ParameterError(f"--out: {out} exists and is not a folder")
     try:
         out.mkdir(parents=True, exist_ok=True)
-        # A real write, not os.access: root passes access checks on read-only mounts and full disks.
-        with tempfile.NamedTemporaryFile(dir=out, prefix=".seawater-probe-") as probe:
-            probe.write(b"\0" * 4096)
-            probe.flush()
-            os.fsync(probe.fileno())
     except OSError as e:
         raise ParameterError(f"--out: cannot write to {out} ({e.strerror or e})") from None
+    F.check_writable(out, "--out")
 
 
 def _check_new_file(path: Path, overwrite, label):

@@ -101,7 +101,7 @@ def update(floor, scene):
     if L[2] <= 0.01:
         rgba[..., :3] = 0.0  # the sun is down (or none is linked): no caustics
     else:
-        t = W.sim_time(sea, scene.frame_current / (scene.render.fps / scene.render.fps_base))
+        t = W.sim_time(sea, sea_object.scene_seconds(scene))
         depth = max(-_world(floor).translation.z, 1e-3)
         intensity = caustics(
             caustic_waves(sea, cfg["tile"], cfg["size"]),

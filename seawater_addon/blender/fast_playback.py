@@ -73,7 +73,7 @@ def enable(obj):
     prev.hide_select = True
     for coll in obj.users_collection:
         coll.objects.link(prev)
-    obj.modifiers[sea_object.MODIFIER].show_viewport = False
+    sea_object.sea_modifier(obj).show_viewport = False
     update(obj, bpy.context.scene)
     return prev
 
@@ -84,7 +84,7 @@ def disable(obj):
         me = prev.data
         bpy.data.objects.remove(prev)
         bpy.data.meshes.remove(me)
-    obj.modifiers[sea_object.MODIFIER].show_viewport = True
+    sea_object.sea_modifier(obj).show_viewport = True
 
 
 _REST: dict = {}
@@ -120,7 +120,7 @@ def update(obj, scene):
         return
     waves = W.as_stored(W.make_waves_cached(params))
     xs = W.grid_coordinates(params.size, n)
-    t = W.sim_time(params, scene.frame_current / (scene.render.fps / scene.render.fps_base))
+    t = W.sim_time(params, sea_object.scene_seconds(scene))
     me = prev.data
     if params.choppiness > 0:
         # (dx, dy, H) interleaved is the displacement vector, added to the rest grid. The foam

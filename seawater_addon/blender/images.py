@@ -13,6 +13,7 @@ from pathlib import Path
 import bpy
 import numpy as np
 
+from ..core.frames import check_writable, partial_path
 from ..core.params import ParameterError
 
 FORMATS = {  # suffix -> {depth name: OIIO type}
@@ -39,8 +40,7 @@ def check_output(path, overwrite=False, label="output"):
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
         raise ParameterError(f"{label}: folder {parent} does not exist")
-    if not os.access(parent, os.W_OK):
-        raise ParameterError(f"{label}: folder {parent} is not writable")
+    check_writable(parent, label)
     return path
 
 
@@ -58,7 +58,7 @@ def write_image(path, pixels, depth=None, overwrite=False, label="output"):
     spec.attribute("oiio:ColorSpace", "Non-Color")
     if suffix == ".exr":
         spec.attribute("compression", "zip")
-    tmp = path.with_name(f".{path.stem}.partial{path.suffix}")
+    tmp = partial_path(path)
     out = OpenImageIO.ImageOutput.create(str(tmp))
     if out is None or not out.open(str(tmp), spec):
         raise ParameterError(f"{label}: cannot write {path}: {OpenImageIO.geterror()}")

@@ -16,7 +16,7 @@ def _run_bake_operator(op, obj):
     bake = sea_bake.bake_of(obj)
     # The stubs' ContextTempOverride lacks __enter__/__exit__; it is Blender's documented context manager.
     with bpy.context.temp_override(object=obj, active_object=obj, selected_objects=[obj]):  # pyright: ignore[reportGeneralTypeIssues]
-        return op(session_uid=obj.session_uid, modifier_name=sea_object.MODIFIER, bake_id=bake.bake_id)
+        return op(session_uid=obj.session_uid, modifier_name=sea_object.sea_modifier(obj).name, bake_id=bake.bake_id)
 
 
 # Blender's own bake operators are not undoable either: the baked frames live outside undo.
@@ -75,10 +75,20 @@ class SEAWATER_OT_free_bake(sea_object.ActiveSeaPoll, bpy.types.Operator):
     bl_label = "Free Bake"
     bl_options = {"REGISTER"}
 
+    @classmethod
+    def poll(cls, context):
+        if not super().poll(context):
+            return False
+        if not sea_bake.is_baked(context.active_object):
+            cls.poll_message_set("The active sea has no bake to free")
+            return False
+        return True
+
     def execute(self, context):
         obj = context.active_object
         _run_bake_operator(bpy.ops.object.geometry_node_bake_delete_single, obj)
         sea_bake.forget(obj)
+        self.report({"INFO"}, "Bake freed: the waves are live again")
         return {"FINISHED"}
 
 

@@ -16,7 +16,7 @@ KEY = "seawater_bake"  # object custom property: the settings and frames last ba
 
 def bake_of(obj):
     """The modifier's bake entry for the sea group's Bake node."""
-    mod = obj.modifiers[sea_object.MODIFIER]
+    mod = sea_object.sea_modifier(obj)
     return next(b for b in mod.bakes if b.node is not None and b.node.bl_idname == "GeometryNodeBake")
 
 

@@ -45,7 +45,20 @@ def params_of(obj) -> SeaParams:
 
 
 def is_sea(obj) -> bool:
-    return obj is not None and obj.type == "MESH" and obj.seawater.is_sea and MODIFIER in obj.modifiers
+    return obj is not None and obj.type == "MESH" and obj.seawater.is_sea and sea_modifier(obj) is not None
+
+
+def sea_modifier(obj):
+    """The sea's Geometry Nodes modifier, found by its node group (the artist may rename the
+    modifier); an appended sea's "SeaWater Sea.001" counts until it is merged (migrate)."""
+    return next((m for m in obj.modifiers if m.type == "NODES" and _is_sea_group(m.node_group)), None)
+
+
+def _is_sea_group(tree):
+    if tree is None:
+        return False
+    base, dot, n = tree.name.rpartition(".")
+    return tree.name == node_groups.sea.NAME or (dot and base == node_groups.sea.NAME and n.isdigit())
 
 
 class ActiveSeaPoll:
@@ -75,7 +88,7 @@ def apply_params(obj, params: SeaParams):
     """Push validated settings into the object's wave table and modifier."""
     check_grid_fits(params.resolution, params.resolution)
     write_wave_table(obj.data, W.make_waves(params))
-    mod = obj.modifiers[MODIFIER]
+    mod = sea_modifier(obj)
     tree = mod.node_group
     for socket, field in _INPUTS.items():
         compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, socket), getattr(params, field))
@@ -95,7 +108,7 @@ def set_params(obj, params: SeaParams):
 
 def set_material(obj, material):
     """The sea's material, carried by the modifier (the generated grid has no slots)."""
-    mod = obj.modifiers[MODIFIER]
+    mod = sea_modifier(obj)
     compat.set_modifier_input(mod, node_groups.groups.socket_identifier(mod.node_group, "Material"), material)
     if not obj.data.materials:
         obj.data.materials.append(material)  # so the material panel and active_material show it
@@ -161,31 +174,29 @@ def create_sea(collection, params: SeaParams, name: str = "Sea", material=None):
     return obj
 
 
-def evaluated_positions(obj, depsgraph=None):
-    """Vertex positions of the evaluated sea, (N, 3) float32, in Blender's grid order."""
-    depsgraph = depsgraph or bpy.context.evaluated_depsgraph_get()
-    ev = obj.evaluated_get(depsgraph)
-    mesh = ev.to_mesh()
-    try:
-        n = len(mesh.vertices)
-        co = np.empty(n * 3, np.float32)
-        mesh.attributes["position"].data.foreach_get("vector", co)
-        return co.reshape(n, 3)
-    finally:
-        ev.to_mesh_clear()
+def scene_seconds(scene):
+    """The scene's current time in seconds, as the Scene Time node gives it."""
+    return scene.frame_current / (scene.render.fps / scene.render.fps_base)
 
 
 def evaluated_attribute(obj, name, depsgraph=None):
+    """A point attribute of the evaluated sea as float32, (N,) or (N, 3) for vectors."""
     depsgraph = depsgraph or bpy.context.evaluated_depsgraph_get()
     ev = obj.evaluated_get(depsgraph)
     mesh = ev.to_mesh()
     try:
         a = mesh.attributes[name]
-        out = np.empty(len(a.data), np.float32)
-        a.data.foreach_get("value", out)
-        return out
+        vector = a.data_type == "FLOAT_VECTOR"
+        out = np.empty(len(a.data) * (3 if vector else 1), np.float32)
+        a.data.foreach_get("vector" if vector else "value", out)
+        return out.reshape(-1, 3) if vector else out
     finally:
         ev.to_mesh_clear()
+
+
+def evaluated_positions(obj, depsgraph=None):
+    """Vertex positions of the evaluated sea, (N, 3) float32, in Blender's grid order."""
+    return evaluated_attribute(obj, "position", depsgraph)
 
 
 @persistent

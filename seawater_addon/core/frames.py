@@ -3,7 +3,9 @@
 
 from __future__ import annotations
 
+import os
 import re
+import tempfile
 from pathlib import Path
 
 from .params import ParameterError
@@ -49,6 +51,18 @@ def parse_resolution(text: str):
 
 def frame_path(out_dir, name, engine, frame, fmt="PNG"):
     return Path(out_dir) / f"{name}_{engine.lower()}_{frame:04d}.{fmt.lower()}"
+
+
+def check_writable(folder, label):
+    """Refuse, naming ``label``, a folder that cannot take a file. A real write, not os.access:
+    root passes access checks on read-only mounts and full disks."""
+    try:
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".seawater-probe-") as probe:
+            probe.write(b"\0" * 4096)
+            probe.flush()
+            os.fsync(probe.fileno())
+    except OSError as e:
+        raise ParameterError(f"{label}: cannot write to {folder} ({e.strerror or e})") from None
 
 
 def partial_path(path: Path) -> Path:

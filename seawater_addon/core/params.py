@@ -20,6 +20,12 @@ class ParameterError(ValueError):
     """A setting outside its allowed range; the message names it and the range."""
 
 
+def check_known(key, known, where="", what="key"):
+    """Refuse a key that is not one of ``known``, listing those that are."""
+    if key not in known:
+        raise ParameterError(f"{where}{key}: unknown {what} (known: {', '.join(known)})")
+
+
 @dataclass(frozen=True)
 class Spec:
     name: str
@@ -155,8 +161,7 @@ class _SeaChecks:
     def from_mapping(cls, values: dict, where: str = ""):
         checked = {}
         for k, v in values.items():
-            if k not in SEA:
-                raise ParameterError(f"{where}{k}: unknown sea setting (known: {', '.join(SEA)})")
+            check_known(k, SEA, where, "sea setting")
             checked[k] = SEA[k].check(v, where)
         return cls(**checked)
 
@@ -234,7 +239,6 @@ def check_color(name, value, where=""):
 def check_shading(values: dict, where=""):
     out = defaults(SHADING_SPECS)
     for k, v in values.items():
-        if k not in SHADING:
-            raise ParameterError(f"{where}{k}: unknown shading setting (known: {', '.join(SHADING)})")
+        check_known(k, SHADING, where, "shading setting")
         out[k] = check_color(k, v, where) if SHADING[k].kind is tuple else SHADING[k].check(v, where)
     return out

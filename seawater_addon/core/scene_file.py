@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .normalmap import NORMAL_MAP_SPECS
-from .params import ParameterError, SeaParams, Spec, check_shading, defaults, spec_table
+from .params import ParameterError, SeaParams, Spec, check_known, check_shading, defaults, spec_table
 from .presets import preset
 
 ENGINES = ("EEVEE", "CYCLES")
@@ -92,8 +92,7 @@ def _section(values, specs, where):
         raise ParameterError(f"{where}: expected a table, got {type(values).__name__}")
     out = defaults(specs)
     for key, value in values.items():
-        if key not in table:
-            raise ParameterError(f"{where} {key}: unknown key (known: {', '.join(table)})")
+        check_known(key, table, f"{where} ")
         out[key] = table[key].check(value, f"{where} ")
     return out
 
@@ -102,8 +101,7 @@ def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
     """Validate a decoded TOML document."""
     known = {"name", "description", "preset", "sea", "shading", *SECTIONS}
     for key in data:
-        if key not in known:
-            raise ParameterError(f"{path}: {key}: unknown key (known: {', '.join(sorted(known))})")
+        check_known(key, sorted(known), f"{path}: ")
     name = data.get("name", Path(path).stem)
     if not isinstance(name, str) or not name or "/" in name:
         raise ParameterError(f"{path}: name: expected a non-empty string without '/', got {name!r}")

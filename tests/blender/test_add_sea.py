@@ -34,3 +34,12 @@ def test_add_sea_says_what_it_turned_on_and_which_sun_it_follows(artist_scene, c
     out = capfd.readouterr()
     said = out.out + out.err
     assert "added the sun" in said and "turned on EEVEE ray tracing" in said, said
+
+
+def test_a_renamed_modifier_still_makes_a_sea(artist_scene):
+    assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+    sea = bpy.context.active_object
+    sea.modifiers[0].name = "My Ocean"
+    sea.seawater.wind_speed = 12.0  # the edit still reaches the sea
+    assert sea.seawater.error == ""
+    assert bpy.ops.seawater.update_sea.poll()

@@ -95,3 +95,9 @@ def test_a_disk_bake_of_an_unsaved_file_needs_a_folder(scene, sea):
     with pytest.raises(RuntimeError, match=r"directory: expected a folder for the bake"):
         bpy.ops.seawater.bake_sea(target="DISK")
     assert not sea_bake.is_baked(sea)
+
+
+def test_free_bake_on_an_unbaked_sea_says_there_is_nothing_to_free(sea):
+    assert not sea_bake.is_baked(sea)
+    with pytest.raises(RuntimeError, match="has no bake to free"):
+        bpy.ops.seawater.free_bake()
