@@ -25,7 +25,9 @@ PREVIEW_SUFFIX = " Preview"
 
 
 def preview_of(obj):
-    return next((c for c in obj.children if c.get("seawater_preview_of") == obj.name), None)
+    """The sea's own preview grid, or None (a duplicate's copied pointer is the original's)."""
+    prev = obj.seawater.preview
+    return prev if prev is not None and prev.seawater.preview_of == obj else None
 
 
 def _grid_mesh(name, params):
@@ -60,14 +62,13 @@ def _grid_mesh(name, params):
 def enable(obj):
     """Switch a sea to numpy playback (creates its preview child)."""
     params = sea_object.params_of(obj)
-    prev = preview_of(obj)
-    if prev is not None:
-        bpy.data.objects.remove(prev)
+    _remove(preview_of(obj))
     me = _grid_mesh(obj.name + PREVIEW_SUFFIX, params)
     if obj.active_material is not None:
         me.materials.append(obj.active_material)
     prev = bpy.data.objects.new(obj.name + PREVIEW_SUFFIX, me)
-    prev["seawater_preview_of"] = obj.name
+    prev.seawater.preview_of = obj  # pyright: ignore[reportAttributeAccessIssue]  registered by props
+    obj.seawater.preview = prev
     prev.parent = obj
     prev.hide_render = True
     prev.hide_select = True
@@ -78,13 +79,39 @@ def enable(obj):
     return prev
 
 
-def disable(obj):
-    prev = preview_of(obj)
+def _remove(prev):
+    """Delete a preview grid and its mesh (each resolution change makes a new one)."""
     if prev is not None:
         me = prev.data
         bpy.data.objects.remove(prev)
-        bpy.data.meshes.remove(me)
-    sea_object.sea_modifier(obj).show_viewport = True
+        if me.users == 0:
+            bpy.data.meshes.remove(me)
+
+
+def disable(obj):
+    _remove(preview_of(obj))
+    obj.seawater.preview = None
+    mod = sea_object.sea_modifier(obj)
+    if mod is not None:
+        mod.show_viewport = True
+
+
+def sync(scene):
+    """Keep previews matched to their seas after the artist's edits: a duplicated Fast sea gets
+    its own preview, a deleted one's preview goes, a preview whose sea is back on nodes goes."""
+    for obj in list(scene.objects):
+        s = obj.seawater
+        if s.preview_of is not None or obj.get("seawater_preview_of"):
+            owner = s.preview_of
+            if (
+                owner is None
+                or owner.name not in scene.objects
+                or preview_of(owner) is not obj
+                or (owner.seawater.playback != "NUMPY")
+            ):
+                _remove(obj)
+        elif s.is_sea and s.playback == "NUMPY" and not s.error and preview_of(obj) is None:
+            sea_object.record_failure(obj, enable, obj)
 
 
 _REST: dict = {}
@@ -134,6 +161,9 @@ def update(obj, scene):
     else:  # the paper's pure height field: one field, a sixth of the work
         pos = _rest(params.size, n).copy()
         pos[:, :, 2] = W.evaluate_grid_interleaved(waves, xs, xs, t, 0.0, ("height",), np.float32)[:, :, 0]
+        if shows_foam(obj):  # no fold without choppiness: J = 1 everywhere, as the nodes have it
+            flat = node_groups.waves.foam_amount(1.0, params.foam_threshold, params.foam_softness)
+            me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", np.full(n * n, flat, np.float32))
     me.attributes["position"].data.foreach_set("vector", pos.ravel())
     me.attributes[node_groups.sea.ATTR_HEIGHT].data.foreach_set("value", np.ascontiguousarray(pos[:, :, 2]).ravel())
     me.update()

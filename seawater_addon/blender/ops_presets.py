@@ -4,20 +4,20 @@
 import bpy
 from bl_operators.presets import AddPresetBase
 
-from ..core.params import SEA_SPECS, ParameterError, SeaParams, check_shading
-from ..core.presets import PRESETS
-from . import sea_object, shading
+from ..core.params import SEA_SPECS, ParameterError, check_shading
+from ..core.presets import PRESETS, preset_sea
+from . import derive, sea_object, shading
 
 SUBDIR = "seawater/sea"
 
 
 def apply_preset(obj, name):
-    """Set a sea's settings (and its material's colours) from a built-in preset."""
+    """Set a sea's settings (and its material's colours) from a built-in preset, then derive
+    everything else from them (a sea in an error state is fixed by a preset that fixes it)."""
     p = PRESETS[name]
-    current = sea_object.params_of(obj)
-    params = SeaParams(**{**{s.name: getattr(current, s.name) for s in SEA_SPECS}, **p["sea"]})
-    sea_object.set_params(obj, params)
-    sea_object.apply_params(obj, params)
+    current = {s.name: getattr(obj.seawater, s.name) for s in SEA_SPECS}  # raw: valid or not
+    sea_object.set_params(obj, preset_sea(name, current))
+    derive.update_sea(obj)
     if shading.surface_node(obj.active_material) is not None:
         shading.apply_shading(obj.active_material, check_shading(p["shading"]), only=p["shading"])
 

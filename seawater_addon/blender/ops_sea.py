@@ -4,7 +4,7 @@
 import bpy
 
 from ..core.params import SEA, ParameterError, SeaParams
-from . import render_setup, sea_object, shading, sun_link
+from . import derive, render_setup, sea_object, shading, sun_link
 from .props import blender_property
 
 
@@ -79,7 +79,7 @@ class SEAWATER_OT_update_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
 
     def execute(self, context):
         obj = context.active_object
-        if not sea_object.update_sea(obj):
+        if not derive.update_sea(obj, context.scene):
             self.report({"ERROR"}, obj.seawater.error)  # pyright: ignore[reportAttributeAccessIssue]  registered by props.register_pointers
             return {"CANCELLED"}
         return {"FINISHED"}

@@ -45,11 +45,10 @@ def blender_property(spec: P.Spec, update=None):
 def _sea_changed(self, context):
     if self.suspend_updates or not self.is_sea:
         return
-    from . import fast_playback, sea_object
+    from . import derive, sea_object
 
     obj = self.id_data
-    if sea_object.record_failure(obj, sea_object.update_sea, obj) and self.playback == "NUMPY":
-        sea_object.record_failure(obj, fast_playback.update, obj, context.scene)
+    sea_object.record_failure(obj, derive.update_sea, obj, context.scene)
 
 
 def _playback_changed(self, context):
@@ -77,6 +76,9 @@ SEAWATER_PG_sea = type(
             "is_sea": bpy.props.BoolProperty(name="Is Sea", default=False, options={"HIDDEN"}),
             "suspend_updates": bpy.props.BoolProperty(default=False, options={"HIDDEN", "SKIP_SAVE"}),
             "error": bpy.props.StringProperty(name="Error", default="", options={"SKIP_SAVE"}),
+            # Fast playback: the sea's preview grid, and on that grid the sea it previews.
+            "preview": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
+            "preview_of": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
             "playback": bpy.props.EnumProperty(
                 name="Playback",
                 description="How the viewport plays the sea (renders always use Geometry Nodes)",

@@ -7,6 +7,7 @@ import bpy
 
 from . import (
     caustics_floor,
+    derive,
     fast_playback,
     ops_bake,
     ops_normal_map,
@@ -15,8 +16,6 @@ from . import (
     ops_sea,
     panels,
     props,
-    sea_object,
-    sun_link,
 )
 
 MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, panels)
@@ -25,8 +24,8 @@ MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, pa
 HANDLERS = (
     (bpy.app.handlers.frame_change_post, fast_playback.on_frame_change),
     (bpy.app.handlers.frame_change_post, caustics_floor.on_frame_change),
-    (bpy.app.handlers.load_post, sea_object.on_load),
-    (bpy.app.handlers.depsgraph_update_post, sun_link.on_depsgraph_update),
+    (bpy.app.handlers.load_post, derive.on_load),
+    (bpy.app.handlers.depsgraph_update_post, derive.on_depsgraph_update),
 )
 
 

@@ -1,24 +1,21 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Sea objects: a wave-table mesh with the "SeaWater Sea" Geometry Nodes modifier.
 
-Settings live on ``object.seawater``; :func:`update_sea` rewrites the wave table and the
+Settings live on ``object.seawater``; :func:`derive.update_sea` rewrites the wave table and the
 modifier inputs in place, so editing a setting never creates a new object or node group.
 """
 
 from __future__ import annotations
 
-import sys
-import traceback
 from typing import cast
 
 import bpy
 import numpy as np
-from bpy.app.handlers import persistent
 
 from ..core import waves as W
 from ..core.params import SEA_SPECS, ParameterError, SeaParams, check_grid_fits
 from ..nodes import node_groups
-from . import compat, migrate, shading
+from . import compat, migrate
 
 sea_group = node_groups.sea
 MODIFIER = "SeaWater"
@@ -130,23 +127,6 @@ def record_failure(obj, fn, *args):
     return None
 
 
-def update_sea(obj):
-    """Re-derive the sea from its settings (the wave table and modifier inputs, the material's
-    detail map, its tiling and scroll, the foam patches); a bad combination is kept as ``error``."""
-    try:
-        params = params_of(obj)
-        apply_params(obj, params)
-        material = obj.active_material
-        if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
-            scene = obj.users_scene[0] if obj.users_scene else bpy.context.scene
-            shading.derive_material(material, params, scene)
-    except ParameterError as e:
-        obj.seawater.error = str(e)
-        return False
-    obj.seawater.error = ""
-    return True
-
-
 def create_sea(collection, params: SeaParams, name: str = "Sea", material=None):
     """A new sea object linked into ``collection``; nothing is created if params are bad."""
     check_grid_fits(params.resolution, params.resolution)
@@ -197,20 +177,3 @@ def evaluated_attribute(obj, name, depsgraph=None):
 def evaluated_positions(obj, depsgraph=None):
     """Vertex positions of the evaluated sea, (N, 3) float32, in Blender's grid order."""
     return evaluated_attribute(obj, "position", depsgraph)
-
-
-@persistent
-def on_load(_filepath=None):
-    """After a file loads: rebuild older node groups in place, re-derive the seas using them,
-    fold appended group copies into the current ones."""
-    # A load handler must not raise (Blender would print a traceback and go on half-done):
-    # the failure is reported on stderr, the file stays as it was saved.
-    try:
-        if migrate.migrate():
-            for obj in bpy.data.objects:
-                if is_sea(obj):
-                    update_sea(obj)
-        migrate.merge_duplicates()
-    except Exception:  # noqa: BLE001  reported, not hidden
-        print("seawater: could not bring this file's sea node groups up to date:", file=sys.stderr)
-        traceback.print_exc()

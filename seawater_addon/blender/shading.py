@@ -131,7 +131,7 @@ DETAIL_TILE, DETAIL_SIZE = "seawater_detail_tile", "seawater_detail_size"  # on 
 def derive_material(material, sea: SeaParams, scene):
     """Everything of a sea material that follows from the sea's settings: the detail map (made
     again only when its inputs changed), its layers' tiling and scroll, the foam patches' scale.
-    Called when the material is made and on every edit of the sea (sea_object.update_sea)."""
+    Called when the material is made and on every edit of the sea (derive.update_sea)."""
     nt = material.node_tree
     tile, size = material[DETAIL_TILE], material[DETAIL_SIZE]
     texs = [nt.nodes[f"Detail Texture {i}"] for i in range(len(detail_layers.LAYERS))]

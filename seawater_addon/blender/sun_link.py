@@ -7,12 +7,9 @@ without Python. While a sun is linked its own specular is switched off (it would
 twice); it gets it back when it is unlinked. With no sun linked, the highlight is off.
 """
 
-import sys
-import traceback
 from typing import cast
 
 import bpy
-from bpy.app.handlers import persistent
 
 from . import shading
 
@@ -84,13 +81,3 @@ def check(scene):
         s.sun = None  # its update wires the scene again
     elif s.sun is None and scene.get(WIRED):
         wire(scene)
-
-
-@persistent
-def on_depsgraph_update(scene, _depsgraph=None):
-    # A handler must not raise: a failure is reported on stderr.
-    try:
-        check(scene)
-    except Exception:  # noqa: BLE001  reported, not hidden
-        print("seawater: could not follow the scene's sun:", file=sys.stderr)
-        traceback.print_exc()

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-from .params import ParameterError
+from .params import SEA_SPECS, ParameterError, SeaParams, defaults
 
 RGB_NM = (650.0, 550.0, 450.0)  # the wavelength each channel stands for
 # Pure water absorption, 1/m, Pope & Fry (1997), Appl. Opt. 36(33), at RGB_NM.
@@ -120,3 +120,20 @@ def preset(name: str, where: str = "") -> dict:
     if name not in PRESETS:
         raise ParameterError(f"{where}preset: expected one of {', '.join(repr(p) for p in PRESETS)}, got {name!r}")
     return PRESETS[name]
+
+
+# What a sea preset leaves to the artist: where the sea is, how it is laid out and animated.
+LAYOUT = ("size", "resolution", "seed", "wind_direction", "tile", "loop_period", "time_scale", "time_offset")
+
+
+def preset_sea(name: str, current: dict) -> SeaParams:
+    """The sea that preset ``name`` makes of a sea whose settings are ``current`` (valid or not).
+
+    A water-only preset leaves the sea as it is. A sea-state preset sets every sea-state
+    setting, its own value or the default, so the result does not depend on the presets
+    applied before (Tropical Shallows' 3 m depth does not survive Storm); the layout stays.
+    """
+    sea = PRESETS[name]["sea"]
+    if not sea:
+        return SeaParams(**current)
+    return SeaParams(**{**defaults(SEA_SPECS), **sea, **{k: current[k] for k in LAYOUT}})

@@ -1,0 +1,71 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""One sea, one state: everything of a sea derived from its settings, on every path.
+
+The properties' update callbacks, presets, *Update Sea* and file loads all call
+:func:`update_sea`; a new sea is made by the same functions (sea_object.create_sea with
+shading.sea_material), so an edited sea equals a fresh one with the final settings.
+"""
+
+import sys
+import traceback
+
+import bpy
+from bpy.app.handlers import persistent
+
+from ..core.params import ParameterError
+from . import fast_playback, migrate, sea_object, shading, sun_link
+
+
+def _scene_of(obj):
+    return obj.users_scene[0] if obj.users_scene else bpy.context.scene
+
+
+def update_sea(obj, scene=None) -> bool:
+    """Re-derive the sea from its settings: the wave table and modifier inputs, the material's
+    detail map, its tiling and scroll and the foam patches, and the Fast playback preview. A
+    bad combination is kept as ``seawater.error`` (shown in the panel) and returns False."""
+    scene = scene or _scene_of(obj)
+    s = obj.seawater
+    try:
+        params = sea_object.params_of(obj)
+        sea_object.apply_params(obj, params)
+        material = obj.active_material
+        if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
+            shading.derive_material(material, params, scene)
+        s.error = ""
+        if s.playback == "NUMPY":
+            fast_playback.update(obj, scene)
+    except ParameterError as e:
+        s.error = str(e)
+        return False
+    return True
+
+
+@persistent
+def on_load(_filepath=None):
+    """After a file loads: rebuild older node groups in place, re-derive the seas using them,
+    fold appended group copies into the current ones."""
+    # A load handler must not raise (Blender would print a traceback and go on half-done):
+    # the failure is reported on stderr, the file stays as it was saved.
+    try:
+        if migrate.migrate():
+            for obj in bpy.data.objects:
+                if sea_object.is_sea(obj):
+                    update_sea(obj)
+        migrate.merge_duplicates()
+    except Exception:  # noqa: BLE001  reported, not hidden
+        print("seawater: could not bring this file's sea node groups up to date:", file=sys.stderr)
+        traceback.print_exc()
+
+
+@persistent
+def on_depsgraph_update(scene, _depsgraph=None):
+    """After any edit (rename, duplicate, delete, a new sun): the sun's link and the Fast
+    playback previews follow what the artist did."""
+    for check in (sun_link.check, fast_playback.sync):
+        # A handler must not raise: a failure is reported on stderr.
+        try:
+            check(scene)
+        except Exception:  # noqa: BLE001  reported, not hidden
+            print(f"seawater: {check.__module__}.{check.__name__} failed:", file=sys.stderr)
+            traceback.print_exc()
