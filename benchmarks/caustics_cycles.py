@@ -20,7 +20,10 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from seawater_addon.blender import compat, images, sea_object, session
+from seawater_addon.blender import compat
+from seawater_addon.blender.batch import session
+from seawater_addon.blender.look import images
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core import caustics as C
 from seawater_addon.core import waves as W
 from seawater_addon.core.params import SeaParams

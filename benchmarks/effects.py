@@ -14,7 +14,9 @@ from pathlib import Path
 
 import bpy
 
-from seawater_addon.blender import batch, caustics_floor, render_setup, scene_build, sea_object, session, shading
+from seawater_addon.blender.batch import render_setup, renderer, scene_build, session
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import caustics_floor, sea_object
 from seawater_addon.core import caustics as C
 from seawater_addon.core import waves as W
 from seawater_addon.core.params import SeaParams
@@ -95,11 +97,11 @@ def render_cost(quick, resolution=(96, 54)):
     with tempfile.TemporaryDirectory() as d:
 
         def render_ms():
-            batch.render_still(scene, Path(d) / "warm.png")
+            renderer.render_still(scene, Path(d) / "warm.png")
             samples = []
             for _ in range(repeats):
                 t0 = time.perf_counter()
-                batch.render_still(scene, Path(d) / "x.png")
+                renderer.render_still(scene, Path(d) / "x.png")
                 samples.append((time.perf_counter() - t0) * 1000)
             return sorted(samples)[len(samples) // 2]
 

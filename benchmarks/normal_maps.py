@@ -7,7 +7,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from seawater_addon.blender import images
+from seawater_addon.blender.look import images
 from seawater_addon.core.normalmap import TexGenSphereNormalMap
 
 from .common import median_ms

@@ -10,7 +10,9 @@ import argparse
 
 import bpy
 
-from seawater_addon.blender import fast_playback, sea_object, session, shading
+from seawater_addon.blender.batch import session
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import fast_playback, sea_object
 from seawater_addon.core.params import SeaParams
 
 from .common import machine, median_ms, write_json

@@ -7,7 +7,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from seawater_addon.blender import batch, compat, render_setup, scene_build, sea_object, session
+from seawater_addon.blender import compat
+from seawater_addon.blender.batch import render_setup, renderer, scene_build, session
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.scene_file import load_scene
 
 
@@ -37,11 +39,11 @@ def run(root, quick=False, resolution=(160, 90)):
             times = {}
             for label, mat in (("sea", ours), ("principled", plain)):
                 sea_object.set_material(sea, mat)
-                batch.render_still(scene, Path(d) / "warm.png")  # shader compilation, caches
+                renderer.render_still(scene, Path(d) / "warm.png")  # shader compilation, caches
                 samples_ms = []
                 for _ in range(repeats):
                     t0 = time.perf_counter()
-                    batch.render_still(scene, Path(d) / "x.png")
+                    renderer.render_still(scene, Path(d) / "x.png")
                     samples_ms.append((time.perf_counter() - t0) * 1000)
                 times[label] = sorted(samples_ms)[len(samples_ms) // 2]
             ratio = times["sea"] / times["principled"]

@@ -7,12 +7,12 @@ pure core (seawater_addon.core) and the command line import without Blender's da
 
 
 def register():
-    from .blender import registration
+    from .blender.ui import registration
 
     registration.register()
 
 
 def unregister():
-    from .blender import registration
+    from .blender.ui import registration
 
     registration.unregister()

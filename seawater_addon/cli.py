@@ -147,7 +147,8 @@ def cmd_render(args):
     except ParameterError as e:
         return _fail(str(e))
 
-    from .blender import batch, compat, scene_build, session
+    from .blender import compat
+    from .blender.batch import renderer, scene_build, session
 
     session.start()
     try:
@@ -156,7 +157,7 @@ def cmd_render(args):
         return _fail(str(e))
     session.make_current(scene)
     if args.passes:
-        from .blender import shading
+        from .blender.look import shading
 
         for mat in {o.active_material for o in scene.objects if shading.surface_node(o.active_material)}:
             shading.add_passes(mat, scene.view_layers[0])
@@ -165,7 +166,7 @@ def cmd_render(args):
         session.save_blend(scene, args.save_blend)
         print(f"saved {args.save_blend}")
     t0 = time.perf_counter()
-    result = batch.render_frames(scene, frames, out, spec.name, render["engine"], render["format"], args.overwrite)
+    result = renderer.render_frames(scene, frames, out, spec.name, render["engine"], render["format"], args.overwrite)
     total = time.perf_counter() - t0
     print(
         f"{len(result.written)} written, {len(result.skipped)} skipped, {len(result.failed)} failed "
@@ -196,7 +197,7 @@ def _check_new_file(path: Path, overwrite, label):
 
 
 def cmd_normal_map(args):
-    from .blender import images
+    from .blender.look import images
     from .core.normalmap import TexGenSphereNormalMap
 
     try:
@@ -230,7 +231,7 @@ def cmd_figures(args):
         _check_out_dir(Path(args.out))
     except ParameterError as e:
         return _fail(str(e))
-    from .blender import figures, session
+    from .blender.batch import figures, session
 
     session.start()
     rows, failed = figures.render_figures(scenes, args.out, engines, resolution, args.samples)

@@ -8,8 +8,10 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from seawater_addon.blender import batch, compat, images, render_setup, shading
-from seawater_addon.nodes import node_groups
+from seawater_addon.blender import compat
+from seawater_addon.blender.batch import render_setup, renderer
+from seawater_addon.blender.look import images, shading
+from seawater_addon.node_library import node_groups
 
 DEBUG = node_groups.surface.DEBUG
 VECTOR_CHANNELS = node_groups.surface.VECTOR_CHANNELS
@@ -28,7 +30,7 @@ def debug_scene(sun_dir=(0.3, -0.4, 0.866), roughness=0.3, ior=1.333, size=48, i
     sun.rotation_euler = L.to_track_quat("Z", "Y").to_euler()
     sun.data.energy = irradiance
     scene.collection.objects.link(sun)
-    from seawater_addon.blender.sphere import uv_sphere_mesh
+    from seawater_addon.blender.look.sphere import uv_sphere_mesh
 
     me = uv_sphere_mesh("ball", 1.6)
     mat = shading.sea_material(shading={"roughness": roughness, "ior": ior, "normal_map": False}, sun=sun, scene=scene)
@@ -47,7 +49,7 @@ def debug_scene(sun_dir=(0.3, -0.4, 0.866), roughness=0.3, ior=1.333, size=48, i
 def render_channel(scene, mat, name, folder: Path):
     shading.set_debug(mat, name)
     path = folder / f"{name}.exr"
-    batch.render_still(scene, path)
+    renderer.render_still(scene, path)
     px = images.read_image(path)[..., :3].astype(np.float64)
     if name in VECTOR_CHANNELS:
         return px * 2.0 - 1.0

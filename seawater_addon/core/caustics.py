@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import DTypeLike
 
-from ..nodes import node_groups
+from ..node_library import node_groups
 from .params import ParameterError
 from .waves import WaveSet, area_vectors, evaluate_grid_interleaved
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import DTypeLike
 
-from ..nodes import node_groups
+from ..node_library import node_groups
 from .numerics import trapezoid
 from .params import SeaParams
 

@@ -1,7 +1,7 @@
 import bpy
 import pytest
 
-from seawater_addon.blender import session
+from seawater_addon.blender.batch import session
 
 
 @pytest.fixture(scope="session", autouse=True)

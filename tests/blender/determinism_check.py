@@ -8,7 +8,9 @@ import sys
 import bpy
 import numpy as np
 
-from seawater_addon.blender import scene_build, sea_object, session, shading
+from seawater_addon.blender.batch import scene_build, session
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.normalmap import TexGenSphereNormalMap
 from seawater_addon.core.scene_file import load_scene
 

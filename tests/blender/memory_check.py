@@ -5,7 +5,7 @@ import re
 import sys
 from pathlib import Path
 
-from seawater_addon.blender import batch, scene_build, session
+from seawater_addon.blender.batch import renderer, scene_build, session
 from seawater_addon.core.scene_file import parse_scene
 
 
@@ -39,5 +39,5 @@ def log(line):
         rss[frame] = rss_mib()
 
 
-res = batch.render_frames(scene, list(range(1, frames + 1)), out, "memory", "WORKBENCH", log=log)
+res = renderer.render_frames(scene, list(range(1, frames + 1)), out, "memory", "WORKBENCH", log=log)
 print("RESULT " + json.dumps({"rss": rss, "written": len(res.written), "failed": len(res.failed)}))

@@ -7,9 +7,11 @@ import sys
 import bpy
 import numpy as np
 
-from seawater_addon.blender import sea_object, session, shading
+from seawater_addon.blender.batch import session
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.params import SeaParams
-from seawater_addon.nodes import node_groups
+from seawater_addon.node_library import node_groups
 
 path = sys.argv[1]
 session.start()

@@ -6,8 +6,8 @@ import sys
 
 import bpy
 
-from seawater_addon.blender import session
-from seawater_addon.nodes import node_groups
+from seawater_addon.blender.batch import session
+from seawater_addon.node_library import node_groups
 
 blend, out = sys.argv[1], sys.argv[2]
 session.start()

@@ -5,7 +5,7 @@ import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender import sea_bake, sea_object
+from seawater_addon.blender.sea import sea_bake, sea_object
 from seawater_addon.core import bake_plan
 from seawater_addon.core.params import ParameterError, SeaParams
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from seawater_addon.blender import batch
+from seawater_addon.blender.batch import renderer
 from seawater_addon.core.frames import partial_path
 
 pytestmark = pytest.mark.slow
@@ -15,8 +15,8 @@ def test_a_failing_frame_does_not_lose_the_others(scene, tmp_path, monkeypatch, 
             raise RuntimeError("out of memory")
         path.write_bytes(b"png")
 
-    monkeypatch.setattr(batch, "render_still", fake_render)
-    res = batch.render_frames(scene, [1, 2, 3, 4], tmp_path, "s", "EEVEE", log=lambda m: None)
+    monkeypatch.setattr(renderer, "render_still", fake_render)
+    res = renderer.render_frames(scene, [1, 2, 3, 4], tmp_path, "s", "EEVEE", log=lambda m: None)
     assert res.written == [1, 2, 4] and list(res.failed) == [3] and "out of memory" in res.failed[3]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s_eevee_0001.png", "s_eevee_0002.png", "s_eevee_0004.png"]
     reliability("frame failures injected mid-batch (others kept, no partial file)", 1)

@@ -10,7 +10,7 @@ from collections import namedtuple
 import pytest
 
 from seawater_addon import cli
-from seawater_addon.blender import images
+from seawater_addon.blender.look import images
 
 pytestmark = pytest.mark.slow
 
@@ -66,7 +66,7 @@ def test_a_full_disk_is_refused_before_rendering(root, tmp_path, monkeypatch, ca
     usage = namedtuple("usage", "total used free")
     monkeypatch.setattr(cli.shutil, "disk_usage", lambda p: usage(10**9, 10**9 - 100_000, 100_000))
     started = []
-    monkeypatch.setattr("seawater_addon.blender.session.start", lambda **kw: started.append(1))
+    monkeypatch.setattr("seawater_addon.blender.batch.session.start", lambda **kw: started.append(1))
     assert cli.main(["render", str(scene), "--frames", "1-10", "--out", str(tmp_path / "o")]) == cli.EXIT_USAGE
     err = capsys.readouterr().err
     assert "--out:" in err and "0.1 MiB free" in err and "need up to" in err and not started
@@ -75,7 +75,7 @@ def test_a_full_disk_is_refused_before_rendering(root, tmp_path, monkeypatch, ca
     assert cli.main(["render", str(scene), "--frames", "1-10", "--out", str(tmp_path / "o")]) == cli.EXIT_USAGE
     for f in range(1, 10):
         (tmp_path / "o" / f"s_cycles_{f:04d}.png").write_bytes(b"done")
-    monkeypatch.setattr("seawater_addon.blender.session.start", lambda **kw: (_ for _ in ()).throw(SystemExit(7)))
+    monkeypatch.setattr("seawater_addon.blender.batch.session.start", lambda **kw: (_ for _ in ()).throw(SystemExit(7)))
     with pytest.raises(SystemExit, match="7"):  # got past every check to the point where Blender starts
         cli.main(["render", str(scene), "--frames", "1-10", "--out", str(tmp_path / "o")])
     reliability("full output disks refused before rendering (free space stubbed)", 2)

@@ -6,7 +6,8 @@ import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender import caustics_floor, scene_build
+from seawater_addon.blender.batch import scene_build
+from seawater_addon.blender.sea import caustics_floor
 from seawater_addon.core.caustics import transmitted_fraction
 from seawater_addon.core.params import SeaParams
 from seawater_addon.core.scene_file import parse_scene

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from check_scripts import run_cli
 
-from seawater_addon.blender import images
+from seawater_addon.blender.look import images
 
 pytestmark = pytest.mark.slow
 

@@ -4,7 +4,8 @@ flat sea over a white floor both follow Beer-Lambert and agree with each other."
 import numpy as np
 import pytest
 
-from seawater_addon.blender import batch, images, scene_build, session, shading
+from seawater_addon.blender.batch import renderer, scene_build, session
+from seawater_addon.blender.look import images, shading
 from seawater_addon.core.scene_file import parse_scene
 
 pytestmark = pytest.mark.slow
@@ -39,7 +40,7 @@ def floor_colour(engine, tmp_path, samples):
         floor.location.z = -d
         shading.surface_node(sea.active_material).inputs["Floor Depth"].default_value = d
         path = tmp_path / f"{engine}_{d}.exr"
-        batch.render_still(scene, path)
+        renderer.render_still(scene, path)
         out.append(images.read_image(path)[4:12, 4:12, :3].reshape(-1, 3).mean(0))
     return np.array(out)
 

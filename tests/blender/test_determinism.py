@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from check_scripts import run_check
 
-from seawater_addon.blender import images
+from seawater_addon.blender.look import images
 
 pytestmark = pytest.mark.slow
 

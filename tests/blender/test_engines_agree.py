@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from seawater_addon.blender import batch, images, render_setup, scene_build
+from seawater_addon.blender.batch import render_setup, renderer, scene_build
+from seawater_addon.blender.look import images
 from seawater_addon.core.scene_file import load_scene
 
 pytestmark = pytest.mark.render
@@ -36,7 +37,7 @@ def test_default_scene_eevee_matches_cycles(root, tmp_path):
         for engine, samples in (("EEVEE", 4), ("CYCLES", 32)):
             render_setup.configure(scene, engine, samples=samples, resolution=(160, 90), deterministic=True)
             path = Path(tmp_path) / f"{engine}.png"
-            batch.render_still(scene, path)
+            renderer.render_still(scene, path)
             px[engine] = images.read_image(path)
     finally:
         bpy.data.scenes.remove(scene)

@@ -5,9 +5,10 @@ import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender import fast_playback, sea_object, shading
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import fast_playback, sea_object
 from seawater_addon.core.params import SeaParams
-from seawater_addon.nodes import node_groups
+from seawater_addon.node_library import node_groups
 
 
 @pytest.fixture

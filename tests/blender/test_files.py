@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from check_scripts import run_check, run_cli
 
-from seawater_addon.blender import compat, images
+from seawater_addon.blender import compat
+from seawater_addon.blender.look import images
 
 pytestmark = pytest.mark.slow
 
@@ -49,7 +50,7 @@ def test_save_blend_never_overwrites(root, tmp_path):
 
 def test_a_file_from_an_older_version_is_migrated_on_load(root, tmp_path, reliability):
 
-    from seawater_addon.nodes import node_groups
+    from seawater_addon.node_library import node_groups
 
     res = run_check("old_file_check.py", tmp_path / "old.blend")
     assert res["versions"] == [node_groups.sea.VERSION, node_groups.surface.VERSION]
@@ -64,7 +65,7 @@ SAVED_IN_5_0 = "saved_in_5.0"  # tests/data: a scene file and the .blend Blender
 
 @pytest.mark.skipif(compat.VERSION < (5, 0, 0), reason="a file saved by Blender 5.0 is from the future for 4.5")
 def test_a_file_saved_in_5_0_opens_migrated_and_renders_like_a_scene_made_here(root, tmp_path, reliability):
-    from seawater_addon.nodes import node_groups
+    from seawater_addon.node_library import node_groups
 
     data = root / "tests" / "data"
     opened = run_check("open_saved_file.py", data / f"{SAVED_IN_5_0}.blend", tmp_path / "opened.png")

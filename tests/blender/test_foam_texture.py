@@ -4,7 +4,9 @@ noise that rides on the surface. Rendered in Cycles through the FOAM debug chann
 import bpy
 import numpy as np
 
-from seawater_addon.blender import batch, images, render_setup, sea_object, shading
+from seawater_addon.blender.batch import render_setup, renderer
+from seawater_addon.blender.look import images, shading
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.params import SeaParams
 
 
@@ -34,7 +36,7 @@ def _foam_scene():
 
 
 def _render(scene, path):
-    batch.render_still(scene, path)
+    renderer.render_still(scene, path)
     return images.read_image(path)[..., 0].astype(np.float64)
 
 

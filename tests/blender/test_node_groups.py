@@ -2,9 +2,11 @@
 
 import bpy
 
-from seawater_addon.blender import compat, sea_object, shading
+from seawater_addon.blender import compat
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.params import SeaParams
-from seawater_addon.nodes import node_groups
+from seawater_addon.node_library import node_groups
 
 G = node_groups.groups
 

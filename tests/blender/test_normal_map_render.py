@@ -4,7 +4,7 @@ import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender import images, sphere
+from seawater_addon.blender.look import images, sphere
 from seawater_addon.core import normalmap as NM
 
 pytestmark = pytest.mark.render

@@ -7,7 +7,8 @@ import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender import sea_object, shading
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.params import SeaParams
 
 BASE = SeaParams(resolution=32, waves=8)
@@ -77,3 +78,20 @@ def test_a_looping_sea_loops_its_detail_map_too(scene):
     a, b = location_at(sea, 1), location_at(sea, 1 + round(8.0 * fps))
     assert np.any(a != b)  # it moved ...
     assert np.allclose(b - a, np.round(b - a), atol=1e-4)  # ... by whole tiles: no seam at the loop
+
+
+def test_an_appended_sea_brings_no_scene_and_follows_a_new_frame_rate(scene, tmp_path):
+    sea = make_sea(scene, BASE)
+    path = tmp_path / "library.blend"
+    bpy.data.libraries.write(str(path), {sea})
+    with bpy.data.libraries.load(str(path)) as (src, _dst):
+        assert src.scenes == []  # the detail map's drivers target no Scene datablock
+    fps = scene.render.fps
+    try:
+        a = location_at(sea, 1)
+        scene.render.fps = fps * 2  # the same frame is half the time: half the scroll
+        bpy.context.view_layer.update()
+        b = location_at(sea, 1)
+        assert np.allclose(b, a / 2, rtol=1e-6) and np.any(a != 0)
+    finally:
+        scene.render.fps = fps

@@ -8,7 +8,7 @@ import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender import sea_object
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.params import SEA
 
 pytestmark = pytest.mark.slow
@@ -137,7 +137,7 @@ def test_every_sea_setting_at_invalid_values_keeps_the_last_good_sea(sea, reliab
 
 def test_saved_presets_round_trip(sea, reliability):
     """An artist saves a preset, changes the sea, picks the preset again; odd names are refused or sanitised."""
-    from seawater_addon.blender import ops_presets
+    from seawater_addon.blender.ui import ops_presets
 
     sea.seawater.wind_speed, sea.seawater.seed = 13.5, 77
     assert bpy.ops.seawater.add_sea_preset(name="My Windy Sea") == {"FINISHED"}

@@ -4,7 +4,8 @@ import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender import sea_object, shading
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.params import SeaParams
 from seawater_addon.core.presets import PRESETS
 

@@ -4,7 +4,8 @@ import bpy
 import pytest
 
 import seawater_addon
-from seawater_addon.blender import panels, sea_object
+from seawater_addon.blender.sea import sea_object
+from seawater_addon.blender.ui import panels
 from seawater_addon.core.params import SeaParams
 
 
@@ -102,7 +103,7 @@ class Ctx:
 
 @pytest.mark.parametrize("panel", panels.classes, ids=lambda c: c.__name__)
 def test_every_panel_draws_registered_properties(scene, panel):
-    from seawater_addon.blender import shading
+    from seawater_addon.blender.look import shading
 
     mat = shading.sea_material()
     obj = sea_object.create_sea(scene.collection, SeaParams(resolution=8, waves=2), material=mat)

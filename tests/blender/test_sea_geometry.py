@@ -4,10 +4,10 @@ import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender import sea_object
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core import waves as W
 from seawater_addon.core.params import ParameterError, SeaParams
-from seawater_addon.nodes import node_groups
+from seawater_addon.node_library import node_groups
 
 
 def reference(params, frame, fps=24):
@@ -191,7 +191,7 @@ def test_add_sea_operator_creates_a_shaded_sea(scene):
 
 
 def test_fast_playback_writes_the_same_surface_as_the_nodes(scene):
-    from seawater_addon.blender import fast_playback
+    from seawater_addon.blender.sea import fast_playback
 
     obj = add(scene, waves=24, resolution=96, choppiness=0.9, seed=9)
     scene.frame_set(17)
@@ -210,7 +210,7 @@ def test_fast_playback_writes_the_same_surface_as_the_nodes(scene):
 
 
 def test_fast_playback_of_the_pure_height_field(scene):
-    from seawater_addon.blender import fast_playback
+    from seawater_addon.blender.sea import fast_playback
 
     obj = add(scene, waves=16, resolution=48, choppiness=0.0, seed=5)
     obj.seawater.playback = "NUMPY"
@@ -244,7 +244,7 @@ def test_a_sea_appended_from_another_file_is_the_same_sea(scene, tmp_path):
     scene.collection.objects.link(appended)
     assert sea_object.is_sea(appended)
     assert np.max(np.abs(sea_object.evaluated_positions(appended) - want)) < 1e-6
-    from seawater_addon.blender import migrate
+    from seawater_addon.blender.sea import migrate
 
     migrate.merge_duplicates()  # also runs on file load and when a sea is added
     assert not any(g.name.endswith(".001") for g in bpy.data.node_groups if g.name.startswith("SeaWater"))
@@ -253,7 +253,8 @@ def test_a_sea_appended_from_another_file_is_the_same_sea(scene, tmp_path):
 
 
 def test_fast_playback_foam_matches_the_nodes_and_is_skipped_when_not_shown(scene):
-    from seawater_addon.blender import fast_playback, shading
+    from seawater_addon.blender.look import shading
+    from seawater_addon.blender.sea import fast_playback
 
     params = SeaParams(waves=24, resolution=64, size=60.0, choppiness=2.5, wind_speed=14.0, seed=3)
     obj = sea_object.create_sea(scene.collection, params, material=shading.sea_material(params))

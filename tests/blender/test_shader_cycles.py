@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import shader_harness as H
 
-from seawater_addon.nodes import node_groups
+from seawater_addon.node_library import node_groups
 
 pytestmark = pytest.mark.render
 O = node_groups.optics

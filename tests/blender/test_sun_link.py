@@ -8,7 +8,8 @@ import bpy
 import pytest
 from mathutils import Vector
 
-from seawater_addon.blender import shading, sun_link
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import sun_link
 
 
 @pytest.fixture

@@ -9,7 +9,9 @@ import json
 import bpy
 import numpy as np
 
-from seawater_addon.blender import sea_object, session, shading
+from seawater_addon.blender.batch import session
+from seawater_addon.blender.look import shading
+from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.params import SEA_SPECS
 
 COLLECTIONS = ("objects", "meshes", "materials", "node_groups", "images", "scenes", "worlds", "lights")

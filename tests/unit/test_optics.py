@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from seawater_addon.core.numerics import trapezoid
-from seawater_addon.nodes import node_groups
+from seawater_addon.node_library import node_groups
 
 O = node_groups.optics
 WATER = 1.333

@@ -6,8 +6,9 @@ from __future__ import annotations
 import html
 from pathlib import Path
 
-from ..core.scene_file import load_scene
-from . import batch, images, render_setup, scene_build, session
+from ...core.scene_file import load_scene
+from ..look import images
+from . import render_setup, renderer, scene_build, session
 
 
 def render_figures(scene_files, out_dir, engines=("EEVEE", "CYCLES"), resolution=None, samples=None, log=print):
@@ -20,7 +21,7 @@ def render_figures(scene_files, out_dir, engines=("EEVEE", "CYCLES"), resolution
         session.make_current(scene)
         row = {"name": spec.name, "description": spec.description, "images": {}}
         if spec.sphere["enabled"]:
-            from ..core.normalmap import TexGenSphereNormalMap
+            from ...core.normalmap import TexGenSphereNormalMap
 
             tex = out_dir / f"{spec.name}_texture.png"
             gen = TexGenSphereNormalMap(spec.sphere["resolution"], spec.sphere["bump_radius"])
@@ -34,7 +35,7 @@ def render_figures(scene_files, out_dir, engines=("EEVEE", "CYCLES"), resolution
                 resolution=resolution or spec.render["resolution"],
                 deterministic=True,
             )
-            res = batch.render_frames(
+            res = renderer.render_frames(
                 scene, [spec.render["frame_start"]], out_dir, spec.name, engine, overwrite=True, log=log
             )
             if res.ok:

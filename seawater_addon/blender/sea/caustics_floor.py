@@ -16,12 +16,13 @@ import bpy
 import numpy as np
 from bpy.app.handlers import persistent
 
-from ..core import waves as W
-from ..core.caustics import caustics
-from ..core.params import SeaParams
-from . import images, sea_object, sun_link
-from .node_build import new_node
-from .shading import input_socket, output_socket
+from ...core import waves as W
+from ...core.caustics import caustics
+from ...core.params import SeaParams
+from ..look import images
+from ..look.node_build import new_node
+from ..look.shading import input_socket, output_socket
+from . import sea_object, sun_link
 
 KEY = "seawater_caustics"
 

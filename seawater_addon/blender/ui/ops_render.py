@@ -3,7 +3,8 @@
 
 import bpy
 
-from . import render_setup, sun_link
+from ..batch import render_setup
+from ..sea import sun_link
 
 
 class SEAWATER_OT_setup_render(bpy.types.Operator):

@@ -17,9 +17,10 @@ import bpy
 import numpy as np
 from bpy.app.handlers import persistent
 
-from ..core import waves as W
-from ..nodes import node_groups
-from . import sea_object, shading
+from ...core import waves as W
+from ...node_library import node_groups
+from ..look import shading
+from . import sea_object
 
 PREVIEW_SUFFIX = " Preview"
 

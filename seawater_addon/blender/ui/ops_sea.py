@@ -3,8 +3,10 @@
 
 import bpy
 
-from ..core.params import SEA, ParameterError, SeaParams
-from . import derive, render_setup, sea_object, shading, sun_link
+from ...core.params import SEA, ParameterError, SeaParams
+from ..batch import render_setup
+from ..look import shading
+from ..sea import derive, sea_object, sun_link
 from .props import blender_property
 
 

@@ -8,7 +8,7 @@ Blender's own, so a packed bake plays from the saved .blend without the add-on.
 
 from __future__ import annotations
 
-from ..core import bake_plan
+from ...core import bake_plan
 from . import sea_object
 
 KEY = "seawater_bake"  # object custom property: the settings and frames last baked
@@ -26,7 +26,7 @@ def is_baked(obj) -> bool:
 
 def is_stale(obj) -> bool:
     """True when the sea's settings changed since it was baked (the bake still plays)."""
-    from ..core.params import ParameterError
+    from ...core.params import ParameterError
 
     if not is_baked(obj):
         return False

@@ -12,8 +12,9 @@ import traceback
 import bpy
 from bpy.app.handlers import persistent
 
-from ..core.params import ParameterError
-from . import fast_playback, migrate, sea_object, shading, sun_link
+from ...core.params import ParameterError
+from ..look import shading
+from . import fast_playback, migrate, sea_object, sun_link
 
 
 def _scene_of(obj):
@@ -58,11 +59,23 @@ def on_load(_filepath=None):
         traceback.print_exc()
 
 
+def _follow_frame_rate(scene):
+    """A sea whose material scrolls its detail map for another frame rate is derived again."""
+    rate = shading.frame_rate(scene)
+    for obj in scene.objects:
+        material = obj.active_material
+        derived_for = material.get(shading.FRAME_RATE) if material is not None else None
+        stale = derived_for is not None and abs(derived_for - rate) > 1e-9
+        # A sea in an error state waits for the edit that fixes it.
+        if stale and sea_object.is_sea(obj) and not obj.seawater.error:
+            update_sea(obj, scene)
+
+
 @persistent
 def on_depsgraph_update(scene, _depsgraph=None):
     """After any edit (rename, duplicate, delete, a new sun): the sun's link and the Fast
     playback previews follow what the artist did."""
-    for check in (sun_link.check, fast_playback.sync):
+    for check in (sun_link.check, fast_playback.sync, _follow_frame_rate):
         # A handler must not raise: a failure is reported on stderr.
         try:
             check(scene)

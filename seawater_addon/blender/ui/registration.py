@@ -5,18 +5,8 @@ from __future__ import annotations
 
 import bpy
 
-from . import (
-    caustics_floor,
-    derive,
-    fast_playback,
-    ops_bake,
-    ops_normal_map,
-    ops_presets,
-    ops_render,
-    ops_sea,
-    panels,
-    props,
-)
+from ..sea import caustics_floor, derive, fast_playback
+from . import ops_bake, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
 
 MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, panels)
 # Work that only runs with the add-on: fast viewport playback and floor caustics per frame,

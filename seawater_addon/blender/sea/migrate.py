@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import bpy
 
-from ..nodes import node_groups
+from ...node_library import node_groups
 
 GROUPS = {
     node_groups.sea.NAME: (node_groups.sea.VERSION, node_groups.sea.ensure),

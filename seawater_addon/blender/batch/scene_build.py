@@ -9,9 +9,12 @@ from typing import Any, cast
 import bpy
 from mathutils import Vector
 
-from ..core.scene_file import SceneSpec
-from . import caustics_floor, compat, render_setup, sea_object, shading, sphere
-from .node_build import new_node
+from ...core.scene_file import SceneSpec
+from .. import compat
+from ..look import shading, sphere
+from ..look.node_build import new_node
+from ..sea import caustics_floor, sea_object
+from . import render_setup
 
 
 def sun_vector(elevation_deg, azimuth_deg):

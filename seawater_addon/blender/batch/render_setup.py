@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from .compat import EEVEE_ENGINE
+from ..compat import EEVEE_ENGINE
 
 ENGINE_IDS = {"EEVEE": EEVEE_ENGINE, "CYCLES": "CYCLES"}
 

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import bpy
 
-from ..core.frames import frame_path, partial_path
+from ...core.frames import frame_path, partial_path
 
 
 @dataclass

@@ -6,9 +6,9 @@ import shutil
 
 import bpy
 
-from ..core import bake_plan
-from ..core.params import ParameterError
-from . import sea_bake, sea_object
+from ...core import bake_plan
+from ...core.params import ParameterError
+from ..sea import sea_bake, sea_object
 
 
 def _run_bake_operator(op, obj):

@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import bpy
 
-from ..core.params import SEA_SPECS
-from . import sea_bake, sea_object, shading, sun_link
+from ...core.params import SEA_SPECS
+from ..look import shading
+from ..sea import sea_bake, sea_object, sun_link
 
 
 class _SeaWaterPanel:

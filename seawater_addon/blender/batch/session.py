@@ -15,7 +15,7 @@ def start():
     unregistered again when the process exits."""
     global _registered
     if not _registered:
-        from .. import register as register_addon
+        from ... import register as register_addon
 
         register_addon()
         _registered = True
@@ -29,7 +29,7 @@ def stop():
     render on 4.5 hung after its last frame)."""
     global _registered
     if _registered:
-        from .. import unregister as unregister_addon
+        from ... import unregister as unregister_addon
 
         unregister_addon()
         _registered = False

@@ -4,9 +4,10 @@
 import bpy
 from bl_operators.presets import AddPresetBase
 
-from ..core.params import SEA_SPECS, ParameterError, check_shading
-from ..core.presets import PRESETS, preset_sea
-from . import derive, sea_object, shading
+from ...core.params import SEA_SPECS, ParameterError, check_shading
+from ...core.presets import PRESETS, preset_sea
+from ..look import shading
+from ..sea import derive, sea_object
 
 SUBDIR = "seawater/sea"
 

@@ -11,7 +11,7 @@ from typing import cast
 
 import bpy
 
-from . import shading
+from ..look import shading
 
 HIGHLIGHT_INPUTS = ("Sun Direction", "Sun Color", "Sun Irradiance")
 WIRED = "seawater_sun_wired"  # on the scene: its sea materials follow a sun

@@ -10,11 +10,12 @@ import math
 import bpy
 import numpy as np
 
-from ..core import detail_layers, normalmap
-from ..core import waves as W
-from ..core.params import SHADING_SPECS, SeaParams, defaults
-from ..nodes import node_groups
-from . import compat, images
+from ...core import detail_layers, normalmap
+from ...core import waves as W
+from ...core.params import SHADING_SPECS, SeaParams, defaults
+from ...node_library import node_groups
+from .. import compat
+from . import images
 from .node_build import new_node
 
 surface = node_groups.surface
@@ -126,6 +127,7 @@ def detail_image(sea: SeaParams, shading: dict, name=DETAIL_IMAGE):
 
 MAP_KEY = "seawater_map_key"  # on a detail map: what its pixels were made from
 DETAIL_TILE, DETAIL_SIZE = "seawater_detail_tile", "seawater_detail_size"  # on a sea material
+FRAME_RATE = "seawater_frame_rate"  # on a sea material: the rate its detail scroll was derived for
 
 
 def derive_material(material, sea: SeaParams, scene):
@@ -152,6 +154,7 @@ def derive_material(material, sea: SeaParams, scene):
         for axis, rate in enumerate(layer.uv_per_second):
             _time_driver(loc, axis, -rate, sea, scene)
     nt.nodes[FOAM_TEXTURE].inputs["Scale"].default_value = sea.size / FOAM_TEXTURE_SIZE
+    material[FRAME_RATE] = frame_rate(scene)
 
 
 def _link(nt, a, b):
@@ -268,20 +271,21 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     return mat
 
 
+def frame_rate(scene):
+    return scene.render.fps / scene.render.fps_base
+
+
 def _time_driver(socket, index, per_second, sea: SeaParams, scene):
     """socket.default_value[index] = the sea's simulation seconds * per_second (a Python-free
-    driver; unwrapped: a looping layer moves whole tiles per loop, see core.detail_layers)."""
+    driver; unwrapped: a looping layer moves whole tiles per loop, see core.detail_layers).
+
+    The driver reads only ``frame``: a variable targeting the scene would make every append of
+    the sea bring the whole scene along. The frame rate is written in, and the material is
+    derived again when the scene's rate changes (derive.on_depsgraph_update)."""
     fc = socket.driver_add("default_value", index)
     drv = fc.driver
     drv.type = "SCRIPTED"
-    for name in ("fps", "fps_base"):
-        var = drv.variables.new()
-        var.name = name
-        var.type = "SINGLE_PROP"
-        var.targets[0].id_type = "SCENE"
-        var.targets[0].id = scene
-        var.targets[0].data_path = f"render.{name}"
-    seconds = "frame * fps_base / fps"  # scene seconds, as core.waves.sim_time takes them
+    seconds = f"frame / {frame_rate(scene):.9g}"  # scene seconds, as core.waves.sim_time takes them
     drv.expression = f"({seconds} * {sea.time_scale:.9g} + {sea.time_offset:.9g}) * {per_second:.9g}"
     return fc
 

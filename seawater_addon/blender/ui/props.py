@@ -9,8 +9,8 @@ import traceback
 
 import bpy
 
-from ..core import params as P
-from ..core.normalmap import NORMAL_MAP_SPECS
+from ...core import params as P
+from ...core.normalmap import NORMAL_MAP_SPECS
 
 _OPEN_MIN = 1e-3  # Blender properties have closed ranges; "> 0" becomes ">= 0.001"
 
@@ -45,14 +45,14 @@ def blender_property(spec: P.Spec, update=None):
 def _sea_changed(self, context):
     if self.suspend_updates or not self.is_sea:
         return
-    from . import derive, sea_object
+    from ..sea import derive, sea_object
 
     obj = self.id_data
     sea_object.record_failure(obj, derive.update_sea, obj, context.scene)
 
 
 def _playback_changed(self, context):
-    from . import fast_playback, sea_object
+    from ..sea import fast_playback, sea_object
 
     if not self.is_sea:
         return
@@ -100,7 +100,7 @@ def _is_sun(_self, obj):
 
 
 def _sun_changed(self, context):
-    from . import sun_link
+    from ..sea import sun_link
 
     # An update callback must not raise: a failure is reported on stderr.
     try:

@@ -4,9 +4,9 @@
 import bpy
 import numpy as np
 
-from ..core.normalmap import TexGenSphereNormalMap
-from ..core.params import ParameterError
-from . import images
+from ...core.normalmap import TexGenSphereNormalMap
+from ...core.params import ParameterError
+from ..look import images
 
 IMAGE_NAME = "SeaWater Sphere Normal Map"
 

@@ -13,8 +13,8 @@ from pathlib import Path
 import bpy
 import numpy as np
 
-from ..core.frames import check_writable, partial_path
-from ..core.params import ParameterError
+from ...core.frames import check_writable, partial_path
+from ...core.params import ParameterError
 
 FORMATS = {  # suffix -> {depth name: OIIO type}
     ".png": {"8": "uint8", "16": "uint16"},

@@ -12,10 +12,11 @@ from typing import cast
 import bpy
 import numpy as np
 
-from ..core import waves as W
-from ..core.params import SEA_SPECS, ParameterError, SeaParams, check_grid_fits
-from ..nodes import node_groups
-from . import compat, migrate
+from ...core import waves as W
+from ...core.params import SEA_SPECS, ParameterError, SeaParams, check_grid_fits
+from ...node_library import node_groups
+from .. import compat
+from . import migrate
 
 sea_group = node_groups.sea
 MODIFIER = "SeaWater"

@@ -6,8 +6,9 @@ from __future__ import annotations
 import bmesh
 import bpy
 
-from ..core.normalmap import TexGenSphereNormalMap
-from . import compat, images
+from ...core.normalmap import TexGenSphereNormalMap
+from .. import compat
+from . import images
 from .node_build import new_node
 
 SEGMENTS, RINGS = 128, 64
