@@ -30,7 +30,7 @@ def check_known(key, known, where="", what="key"):
 class Spec:
     name: str
     kind: type  # float, int, bool, str, tuple
-    default: object
+    default: Any  # of the spec's kind
     lo: float | None = None
     hi: float | None = None
     lo_open: bool = False  # lo itself is not allowed (size > 0)

@@ -9,7 +9,6 @@ import pytest
 from seawater_addon.blender.batch import scene_build
 from seawater_addon.blender.sea import caustics_floor
 from seawater_addon.core.caustics import transmitted_fraction
-from seawater_addon.core.params import SeaParams
 from seawater_addon.core.scene_file import parse_scene
 
 
@@ -46,11 +45,11 @@ def test_floor_caustics_conserve_the_transmitted_flux_and_move(built):
     scene, floor = built
     rgb = pixels(floor).copy()
     cfg = json.loads(floor[caustics_floor.KEY])
-    down = sun_way_down(np.sin(np.radians(70.0)), 3.0, cfg["ior"], cfg["absorption"])
-    assert cfg["absorption"][0] > 0.3  # the default water: red goes first on the way down
+    sea, ior, absorption = caustics_floor.sea_inputs(floor)  # what its sea has now
+    down = sun_way_down(np.sin(np.radians(70.0)), 3.0, ior, absorption)
+    assert absorption[0] > 0.3  # the default water: red goes first on the way down
     assert np.allclose(rgb / down, (rgb / down)[..., :1], rtol=1e-4, atol=1e-6)  # one pattern, tinted
     a = rgb[..., 0] / down[0]
-    sea = SeaParams(**cfg["sea"])
     sun = np.array(caustics_floor._world(scene.seawater.sun).col[2][:3])  # the scene's linked sun
     assert sun[2] == pytest.approx(np.sin(np.radians(70.0)), abs=1e-6)
     ws = caustics_floor.caustic_waves(sea, cfg["tile"], cfg["size"])
@@ -58,6 +57,19 @@ def test_floor_caustics_conserve_the_transmitted_flux_and_move(built):
     assert a.mean() == pytest.approx(transmitted_fraction(ws, cfg["tile"], 1 / 24, sun, sea.choppiness, n=64), rel=0.01)
     scene.frame_set(20)  # the frame-change handler refreshes the pattern
     assert np.abs(pixels(floor)[..., 0] / down[0] - a).mean() > 0.01  # the pattern moved with the waves
+
+
+def test_the_floor_follows_its_sea_and_the_suns_link(built):
+    scene, floor = built
+    sea = floor.seawater.caustics_of
+    assert sea.seawater.is_sea
+    before = pixels(floor).copy()
+    sea.seawater.wind_speed = 9.0  # an edit of the sea reaches its floor on the next frame
+    scene.frame_set(scene.frame_current)
+    assert np.abs(pixels(floor) - before).mean() > 1e-3
+    scene.seawater.sun.name = "Renamed Sun"  # a link, not a name
+    scene.frame_set(scene.frame_current + 1)
+    assert pixels(floor).max() > 0.1
 
 
 def test_floor_material_multiplies_albedo_by_the_caustics(built):

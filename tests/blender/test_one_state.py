@@ -95,3 +95,14 @@ def test_an_appended_sea_brings_no_scene_and_follows_a_new_frame_rate(scene, tmp
         assert np.allclose(b, a / 2, rtol=1e-6) and np.any(a != 0)
     finally:
         scene.render.fps = fps
+
+
+def test_a_linked_duplicate_is_the_same_sea_in_the_panel_too(scene):
+    sea = make_sea(scene, BASE)
+    twin = sea.copy()  # Alt+D: a new object, the same wave-table mesh
+    scene.collection.objects.link(twin)
+    twin.seawater.wind_speed = 15.0
+    assert sea.seawater.wind_speed == 15.0  # the original's panel shows what its waves are
+    assert np.array_equal(sea_object.evaluated_positions(sea), sea_object.evaluated_positions(twin))
+    fresh = make_sea(scene, replace(BASE, wind_speed=15.0))
+    assert np.allclose(sea_object.evaluated_positions(sea), sea_object.evaluated_positions(fresh), atol=1e-5)

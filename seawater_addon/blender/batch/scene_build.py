@@ -65,22 +65,15 @@ def _fill(scene, spec: SceneSpec):
 
     scene.world = _world(spec)
 
+    sea = None
     if spec.sea_enabled:
         mat = shading.sea_material(spec.sea, spec.shading, name=spec.name + " Sea", scene=scene)
-        sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)
+        sea = sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)
     scene.seawater.sun = sun  # the artist's link: it wires the sea's highlight (sun_link)
     if spec.floor["enabled"]:
         floor = _floor(scene, spec)
-        if spec.floor["caustics"]:
-            caustics_floor.attach(
-                scene,
-                floor,
-                spec.sea,
-                spec.floor["caustics_tile"],
-                spec.floor["caustics_size"],
-                spec.shading["ior"],
-                spec.shading["absorption"],
-            )
+        if spec.floor["caustics"] and sea is not None:  # the floor's light is focused by the sea
+            caustics_floor.attach(scene, floor, sea, spec.floor["caustics_tile"], spec.floor["caustics_size"])
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
     render_setup.configure(

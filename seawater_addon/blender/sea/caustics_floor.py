@@ -10,7 +10,7 @@ handler refreshes it; the image is packed, so a saved file renders the last comp
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, replace
+from dataclasses import replace
 
 import bpy
 import numpy as np
@@ -18,8 +18,8 @@ from bpy.app.handlers import persistent
 
 from ...core import waves as W
 from ...core.caustics import caustics
-from ...core.params import SeaParams
-from ..look import images
+from ...core.params import SHADING, ParameterError, SeaParams
+from ..look import images, shading
 from ..look.node_build import new_node
 from ..look.shading import input_socket, output_socket
 from . import sea_object, sun_link
@@ -46,9 +46,10 @@ def _world(obj):
     return obj.matrix_basis if obj.parent is None else obj.matrix_world
 
 
-def attach(scene, floor, sea: SeaParams, tile=16.0, size=256, ior=1.333, absorption=(0.0, 0.0, 0.0)):
-    """Give ``floor`` (a flat plane at its depth) a caustics image driven by the sea and the
-    scene's linked sun (Scene.seawater.sun; no sun, no caustics).
+def attach(scene, floor, sea, tile=16.0, size=256):
+    """Give ``floor`` (a flat plane at its depth) a caustics image driven by the sea object
+    ``sea`` (a link: its settings and its material's IOR and absorption as they are now) and
+    the scene's linked sun (Scene.seawater.sun; no sun, no caustics).
 
     The image also carries the water's absorption on the sun's way down (Beer-Lambert per RGB
     channel along the mean refracted sun ray); the view's way up is the sea material's.
@@ -76,23 +77,28 @@ def attach(scene, floor, sea: SeaParams, tile=16.0, size=256, ior=1.333, absorpt
     nt.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
     nt.links.new(tex.outputs["Color"], input_socket(mix, "B_Color"))
     nt.links.new(output_socket(mix, "Result_Color"), bsdf.inputs["Base Color"])
-    floor[KEY] = json.dumps(
-        {
-            "sea": asdict(sea),
-            "tile": tile,
-            "size": size,
-            "ior": ior,
-            "absorption": list(absorption),
-            "image": img.name,
-        }
-    )
+    floor.seawater.caustics_of = sea  # pyright: ignore[reportAttributeAccessIssue]  registered by props
+    floor[KEY] = json.dumps({"tile": tile, "size": size, "image": img.name})  # the floor's own settings
     update(floor, scene)
     return img
 
 
+def sea_inputs(floor):
+    """What the floor's caustics follow, read from its sea now: (settings, IOR, absorption)."""
+    sea_obj = floor.seawater.caustics_of
+    if sea_obj is None or not sea_object.is_sea(sea_obj):
+        raise ParameterError("caustics: the floor's sea is gone; attach the caustics to a sea again")
+    node = shading.surface_node(sea_obj.active_material)
+    if node is None:
+        ior, absorption = SHADING["ior"].default, SHADING["absorption"].default
+    else:
+        ior, absorption = node.inputs["IOR"].default_value, tuple(node.inputs["Absorption"].default_value)
+    return sea_object.params_of(sea_obj), float(ior), np.asarray(absorption, np.float64)
+
+
 def update(floor, scene):
     cfg = json.loads(floor[KEY])
-    sea = SeaParams(**cfg["sea"])
+    sea, ior, absorption = sea_inputs(floor)
     sun = sun_link.linked_sun(scene)
     img = bpy.data.images.get(cfg["image"])
     if img is None:
@@ -112,9 +118,9 @@ def update(floor, scene):
             depth,
             cfg["size"],
             chop=sea.choppiness,
-            ior=cfg["ior"],
+            ior=ior,
         )
-        down = np.exp(-np.asarray(cfg.get("absorption", (0.0, 0.0, 0.0))) * sun_path(L, depth, cfg["ior"]))
+        down = np.exp(-absorption * sun_path(L, depth, ior))
         rgba[..., :3] = intensity[..., None] * down  # rows along +y: Blender's bottom-up image order
     img.pixels.foreach_set(rgba.ravel())
     img.update()

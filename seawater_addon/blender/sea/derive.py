@@ -30,6 +30,10 @@ def update_sea(obj, scene=None) -> bool:
     try:
         params = sea_object.params_of(obj)
         sea_object.apply_params(obj, params)
+        # A linked duplicate shares the wave table, so it is the same sea: it gets the settings too.
+        for linked in sea_object.linked_seas(obj):
+            sea_object.set_params(linked, params)
+            sea_object.set_modifier_inputs(linked, params)
         material = obj.active_material
         if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
             shading.derive_material(material, params, scene)

@@ -86,11 +86,22 @@ def apply_params(obj, params: SeaParams):
     """Push validated settings into the object's wave table and modifier."""
     check_grid_fits(params.resolution, params.resolution)
     write_wave_table(obj.data, W.make_waves(params))
+    set_modifier_inputs(obj, params)
+
+
+def set_modifier_inputs(obj, params: SeaParams):
     mod = sea_modifier(obj)
     tree = mod.node_group
     for socket, field in _INPUTS.items():
         compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, socket), getattr(params, field))
     obj.update_tag()
+
+
+def linked_seas(obj):
+    """The other seas sharing ``obj``'s wave table (Alt+D, a linked duplicate): one sea, shown twice."""
+    if obj.data.users < 2:
+        return []
+    return [o for o in bpy.data.objects if o.data == obj.data and o != obj and is_sea(o)]
 
 
 def set_params(obj, params: SeaParams):

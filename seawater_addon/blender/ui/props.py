@@ -79,6 +79,8 @@ SEAWATER_PG_sea = type(
             # Fast playback: the sea's preview grid, and on that grid the sea it previews.
             "preview": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
             "preview_of": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
+            # A caustics floor: the sea whose waves focus the light on it.
+            "caustics_of": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
             "playback": bpy.props.EnumProperty(
                 name="Playback",
                 description="How the viewport plays the sea (renders always use Geometry Nodes)",
