@@ -43,3 +43,16 @@ def test_a_renamed_modifier_still_makes_a_sea(artist_scene):
     sea.seawater.wind_speed = 12.0  # the edit still reaches the sea
     assert sea.seawater.error == ""
     assert bpy.ops.seawater.update_sea.poll()
+
+
+def test_a_material_assigned_to_the_seas_slot_is_the_one_it_renders_with(artist_scene):
+    from seawater_addon.blender.sea import sea_object
+
+    assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+    sea = bpy.context.active_object
+    other = bpy.data.materials.new("Artist's Water")
+    sea.material_slots[0].material = other  # the Material panel's slot
+    bpy.context.view_layer.update()
+    assert sea_object.modifier_material(sea) == other
+    mesh = sea.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+    assert mesh.materials[mesh.polygons[0].material_index].name == other.name  # the grid's faces carry it

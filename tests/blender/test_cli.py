@@ -89,7 +89,7 @@ def test_normal_map_command_writes_and_never_overwrites(root, tmp_path):
 
     assert np.max(np.abs(px - TexGenSphereNormalMap(10, 0.5).image(64))) <= 1 / 65535 + 1e-7
     before = target.stat().st_mtime_ns
-    one_line_error(run(root, "normal-map", "--size", "64", "-o", target), "exists; pass overwrite")
+    one_line_error(run(root, "normal-map", "--size", "64", "-o", target), "exists; pass --overwrite to replace it")
     assert target.stat().st_mtime_ns == before
     assert run(root, "normal-map", "--size", "64", "-o", target, "--overwrite").returncode == 0
 

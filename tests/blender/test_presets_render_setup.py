@@ -73,10 +73,20 @@ def test_generate_normal_map_operator_defaults_edges_and_files(scene, tmp_path):
     target = tmp_path / "map.exr"
     s.normal_map_size, s.normal_map_path = 32, str(target)
     assert bpy.ops.seawater.generate_normal_map() == {"FINISHED"} and target.is_file()
-    with pytest.raises(RuntimeError, match=r"file: .*map.exr exists"):
-        bpy.ops.seawater.generate_normal_map()
+    with pytest.raises(RuntimeError, match=r"file: .*map.exr exists; tick Overwrite to replace it"):
+        bpy.ops.seawater.generate_normal_map()  # the panel's words, not the command line's
     assert bpy.ops.seawater.generate_normal_map(overwrite=True) == {"FINISHED"}
+    s.normal_map_overwrite = True  # the panel's checkbox
+    assert bpy.ops.seawater.generate_normal_map() == {"FINISHED"}
+    s.normal_map_overwrite = False
+    assert [i.name for i in bpy.data.images if i.name.startswith("SeaWater Sphere Normal Map")] == [
+        "SeaWater Sphere Normal Map"
+    ]  # one image, made again: no ".001"
     s.normal_map_path = str(tmp_path / "missing" / "map.png")
     with pytest.raises(RuntimeError, match=r"file: folder .* does not exist"):
+        bpy.ops.seawater.generate_normal_map()
+    s.normal_map_path = "//map.png"  # relative to an unsaved .blend: nowhere yet
+    assert not bpy.data.filepath
+    with pytest.raises(RuntimeError, match=r"needs the .blend saved first"):
         bpy.ops.seawater.generate_normal_map()
     s.normal_map_path = ""

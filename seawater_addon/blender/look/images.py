@@ -30,13 +30,14 @@ def oiio():
     return OpenImageIO
 
 
-def check_output(path, overwrite=False, label="output"):
-    """Fail early, naming ``label``, when ``path`` cannot or may not be written."""
+def check_output(path, overwrite=False, label="output", to_overwrite="pass --overwrite"):
+    """Fail early, naming ``label``, when ``path`` cannot or may not be written; the message
+    says how to overwrite in the caller's words (a flag, a checkbox)."""
     path = Path(path)
     if path.suffix.lower() not in FORMATS:
         raise ParameterError(f"{label}: expected a .png or .exr file, got {str(path)!r}")
     if path.exists() and not overwrite:
-        raise ParameterError(f"{label}: {path} exists; pass overwrite (--overwrite) to replace it")
+        raise ParameterError(f"{label}: {path} exists; {to_overwrite} to replace it")
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
         raise ParameterError(f"{label}: folder {parent} does not exist")
@@ -90,9 +91,13 @@ def load_data_image(path, name=None, pack=False):
     path = Path(path)
     if not path.is_file():
         raise ParameterError(f"image: {path} does not exist")
-    img = bpy.data.images.load(str(path), check_existing=True)
-    if name:
-        img.name = name
+    img = bpy.data.images.get((name, None)) if name else None
+    if img is not None:  # the same image, pointed at the new file: no "name.001"
+        img.source, img.filepath = "FILE", str(path)
+    else:
+        img = bpy.data.images.load(str(path), check_existing=True)
+        if name:
+            img.name = name
     img.reload()
     mark_non_color(img)
     if pack:

@@ -75,11 +75,17 @@ def _follow_frame_rate(scene):
             update_sea(obj, scene)
 
 
+def _follow_material_slots(scene):
+    for obj in scene.objects:
+        if sea_object.is_sea(obj):
+            sea_object.follow_material_slot(obj)
+
+
 @persistent
 def on_depsgraph_update(scene, _depsgraph=None):
     """After any edit (rename, duplicate, delete, a new sun): the sun's link and the Fast
     playback previews follow what the artist did."""
-    for check in (sun_link.check, fast_playback.sync, _follow_frame_rate):
+    for check in (sun_link.check, fast_playback.sync, _follow_frame_rate, _follow_material_slots):
         # A handler must not raise: a failure is reported on stderr.
         try:
             check(scene)

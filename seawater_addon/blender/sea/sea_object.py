@@ -126,6 +126,19 @@ def set_material(obj, material):
     obj.update_tag()
 
 
+def modifier_material(obj):
+    mod = sea_modifier(obj)
+    return compat.modifier_input(mod, node_groups.groups.socket_identifier(mod.node_group, "Material"))
+
+
+def follow_material_slot(obj):
+    """The artist's material slot wins: a material assigned to the sea's first slot (the
+    Material panel) becomes the one the modifier puts on the grid."""
+    slot = obj.material_slots[0].material if obj.material_slots else None
+    if slot is not None and modifier_material(obj) != slot:
+        set_material(obj, slot)
+
+
 def record_failure(obj, fn, *args):
     """Run ``fn(*args)`` for the sea ``obj`` from a handler or an update callback, where an
     exception must not escape: a failure is kept in ``obj.seawater.error`` (the panel shows it)

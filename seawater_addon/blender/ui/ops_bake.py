@@ -36,7 +36,10 @@ class SEAWATER_OT_bake_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
         default="PACKED",
     )
     directory: bpy.props.StringProperty(
-        name="Directory", subtype="DIR_PATH", description="Folder for a disk bake (default: beside the .blend)"
+        name="Directory",
+        subtype="DIR_PATH",
+        options={"PATH_SUPPORTS_BLEND_RELATIVE"},
+        description="Folder for a disk bake (default: beside the .blend)",
     )
 
     def execute(self, context):

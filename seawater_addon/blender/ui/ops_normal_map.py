@@ -11,11 +11,14 @@ from ..look import images
 IMAGE_NAME = "SeaWater Sphere Normal Map"
 
 
+PANEL_OVERWRITE = "tick Overwrite"
+
+
 def generate(resolution, bump_radius, size, path="", overwrite=False, pack=True, pixels=None):
     """Build the sphere-disc map; write it to ``path`` when given; return the bpy image."""
     gen = TexGenSphereNormalMap(resolution, bump_radius)
     if path:
-        images.check_output(path, overwrite, "file")
+        images.check_output(path, overwrite, "file", PANEL_OVERWRITE)
     pixels = gen.image(size, size) if pixels is None else pixels
     if path:
         images.write_image(path, pixels, overwrite=overwrite, label="file")
@@ -30,18 +33,24 @@ class SEAWATER_OT_generate_normal_map(bpy.types.Operator):
     bl_label = "Generate Normal Map"
     bl_options = {"REGISTER", "UNDO"}
 
-    overwrite: bpy.props.BoolProperty(name="Overwrite", description="Replace an existing file", default=False)
+    overwrite: bpy.props.BoolProperty(
+        name="Overwrite", description="Replace an existing file (the panel's Overwrite sets it)", default=False
+    )
 
     BAND = 256  # rows per modal step: progress moves and Esc is heard while a big map builds
 
     def _settings(self, context):
         s = context.scene.seawater
+        if s.normal_map_path.startswith("//") and not bpy.data.filepath:
+            # abspath would resolve it against the working directory of the process
+            raise ParameterError("file: a path relative to the .blend (//) needs the .blend saved first")
         path = bpy.path.abspath(s.normal_map_path) if s.normal_map_path else ""
+        self.overwrite = self.overwrite or s.normal_map_overwrite
         return s.normal_map_resolution, s.normal_map_bump_radius, s.normal_map_size, path
 
     def _finish(self, context, pixels=None):
-        res, radius, size, path = self._settings(context)
         try:
+            res, radius, size, path = self._settings(context)
             img = generate(res, radius, size, path, self.overwrite, pixels=pixels)
         except ParameterError as e:
             self.report({"ERROR"}, str(e))
@@ -54,11 +63,11 @@ class SEAWATER_OT_generate_normal_map(bpy.types.Operator):
         return self._finish(context)
 
     def invoke(self, context, event):
-        res, radius, size, path = self._settings(context)
         try:
+            res, radius, size, path = self._settings(context)
             self._gen = TexGenSphereNormalMap(res, radius)
             if path:
-                images.check_output(path, self.overwrite, "file")
+                images.check_output(path, self.overwrite, "file", PANEL_OVERWRITE)
         except ParameterError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}

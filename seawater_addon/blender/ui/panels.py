@@ -70,6 +70,7 @@ class SEAWATER_PT_normal_map(_SeaWaterPanel, bpy.types.Panel):
         layout.prop(s, "normal_map_bump_radius")
         layout.prop(s, "normal_map_size")
         layout.prop(s, "normal_map_path")
+        layout.prop(s, "normal_map_overwrite")
         layout.operator("seawater.generate_normal_map", icon="IMAGE_DATA")
 
 

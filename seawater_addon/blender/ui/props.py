@@ -126,11 +126,15 @@ SEAWATER_PG_scene = type(
                 update=_sun_changed,
             ),
             **{f"normal_map_{s.name}": blender_property(s) for s in NORMAL_MAP_SPECS},
+            "normal_map_overwrite": bpy.props.BoolProperty(
+                name="Overwrite", description="Replace the file when it exists", default=False
+            ),
             "normal_map_path": bpy.props.StringProperty(
                 name="File",
                 description="Where to write the normal map (.png or .exr; empty: keep it in the .blend)",
                 default="",
                 subtype="FILE_PATH",
+                options={"PATH_SUPPORTS_BLEND_RELATIVE"},  # "//map.png": beside the .blend
             ),
         },
     },
