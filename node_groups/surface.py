@@ -36,7 +36,7 @@ VECTOR_CHANNELS = ("R", "T", "N", "V")
 
 INPUTS = (
     ("Normal", "VECTOR", (0.0, 0.0, 0.0)),
-    ("Use Normal Map", "FLOAT", 0.0, 0.0, 1.0),
+    ("Use Normal Map", "FLOAT", 1.0, 0.0, 1.0),
     ("IOR", "FLOAT", 1.333, 1.0, 4.0),
     ("Roughness", "FLOAT", 0.2, 0.001, 1.0),
     ("Ks", "FLOAT", optics.PI / 4.0, 0.0, 10.0),

@@ -21,30 +21,38 @@ from .expr import clamp, cos, exp, floor, greater, maximum, muladd, safe_div, si
 FOAM_SPAN = 3.0  # fade times the foam history covers: older foam weighs under e^-3 (5%)
 
 
-def wave_factors(x, y, t, amp, kx, ky, omega, phase, chop):
-    """Contribution of one wave as (coefficient, cos or sin of theta) per term, in the order
-    (H, Dx, Dy, dH/dx, dH/dy, Jxx, Jyy, Jxy); each term is their product.
+# Which of cos(theta) and sin(theta) each term (H, Dx, Dy, dH/dx, dH/dy, Jxx, Jyy, Jxy) multiplies.
+TRIG = ("cos", "sin", "sin", "sin", "sin", "cos", "cos", "cos")
 
-    Jxx = dDx/dx, Jyy = dDy/dy, Jxy = dDx/dy = dDy/dx. The coefficients are per-wave
-    constants (single values in nodes, computed once per wave, not per vertex), so a sum over
-    waves costs one multiply-add per term and vertex (:func:`accumulate`).
+
+def wave_coefficients(amp, kx, ky, chop):
+    """The per-wave constants of the terms (H, Dx, Dy, dH/dx, dH/dy, Jxx, Jyy, Jxy).
+
+    Jxx = dDx/dx, Jyy = dDy/dy, Jxy = dDx/dy = dDy/dx. They are single values in nodes,
+    computed once per wave, not per vertex; the numpy grid path multiplies them into its bases.
     """
     k = sqrt(kx * kx + ky * ky)
     ux = safe_div(kx, k)
     uy = safe_div(ky, k)
-    theta = muladd(kx, x, muladd(ky, y, phase - omega * t))
-    c = cos(theta)
-    s = sin(theta)
     return (
-        (amp, c),
-        (-chop * ux * amp, s),
-        (-chop * uy * amp, s),
-        (-kx * amp, s),
-        (-ky * amp, s),
-        (-chop * ux * kx * amp, c),
-        (-chop * uy * ky * amp, c),
-        (-chop * ux * ky * amp, c),
+        amp,
+        -chop * ux * amp,
+        -chop * uy * amp,
+        -kx * amp,
+        -ky * amp,
+        -chop * ux * kx * amp,
+        -chop * uy * ky * amp,
+        -chop * ux * ky * amp,
     )
+
+
+def wave_factors(x, y, t, amp, kx, ky, omega, phase, chop):
+    """Contribution of one wave as (coefficient, cos or sin of theta) per term, in the order
+    of :data:`TRIG`; each term is their product, so a sum over waves costs one multiply-add per
+    term and vertex (:func:`accumulate`)."""
+    theta = muladd(kx, x, muladd(ky, y, phase - omega * t))
+    trig = {"cos": cos(theta), "sin": sin(theta)}
+    return tuple((coef, trig[f]) for coef, f in zip(wave_coefficients(amp, kx, ky, chop), TRIG, strict=True))
 
 
 def wave_terms(x, y, t, amp, kx, ky, omega, phase, chop):

@@ -257,22 +257,14 @@ def evaluate_points(waves: WaveSet, x, y, t, chop=0.0, chunk=65536):
     return out
 
 
-_COS_FIELDS = {"height", "jxx", "jyy", "jxy"}
+_COS_FIELDS = {f for f, trig in zip(FIELDS, waves_formula.TRIG, strict=True) if trig == "cos"}
 
 
 def _field_weights(waves: WaveSet, chop):
-    A, kx, ky, k = waves.amplitude, waves.kx, waves.ky, waves.k
-    ux = np.divide(kx, k, out=np.zeros_like(kx), where=k != 0)
-    uy = np.divide(ky, k, out=np.zeros_like(ky), where=k != 0)
+    """Each field's per-wave coefficient: the node tree's own (node_groups.waves.wave_coefficients)."""
+    coefs = waves_formula.wave_coefficients(waves.amplitude, waves.kx, waves.ky, chop)
     return {
-        "height": A,
-        "dx": -chop * ux * A,
-        "dy": -chop * uy * A,
-        "gx": -kx * A,
-        "gy": -ky * A,
-        "jxx": -chop * ux * kx * A,
-        "jyy": -chop * uy * ky * A,
-        "jxy": -chop * ux * ky * A,
+        f: np.broadcast_to(np.asarray(c, np.float64), waves.amplitude.shape) for f, c in zip(FIELDS, coefs, strict=True)
     }
 
 
