@@ -9,7 +9,7 @@ import sys
 
 import bpy
 
-zip_path = sys.argv[1]
+zip_path = sys.argv[1]  # argv[2]: where the check render goes
 out = {}
 
 
@@ -51,6 +51,18 @@ bpy.ops.seawater.add_sea(resolution=16, waves=4)
 out["node_groups"] = sorted(g.name for g in bpy.data.node_groups if g.name.startswith("SeaWater"))
 out["node_groups_module"] = sys.modules[module + ".seawater_addon.node_library"].node_groups.__name__
 out["sea_vertices"] = len(bpy.context.active_object.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)
+# ... and renders: the panel's Cycles Check, a camera looking down at the sea, a tiny image.
+scene = bpy.context.scene
+bpy.ops.seawater.setup_render(engine="CYCLES", samples=2)
+scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = 24, 16, 100
+cam = bpy.data.objects.new("Check Camera", bpy.data.cameras.new("Check Camera"))
+cam.location = (0.0, 0.0, 60.0)
+scene.collection.objects.link(cam)
+scene.camera = cam
+bpy.ops.render.render()
+bpy.data.images["Render Result"].save_render(sys.argv[2])
+pixels = bpy.data.images.load(sys.argv[2]).pixels[:]
+out["render_mean"] = sum(pixels) / len(pixels)
 addon_utils.disable(module)
 out["disabled"] = snapshot()
 out["disabled"].pop("timers")

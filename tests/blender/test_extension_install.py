@@ -38,7 +38,7 @@ def test_zip_holds_the_addon_and_node_groups_only(built_zip):
 def test_install_enable_disable_reenable(built_zip, tmp_path, root):
     # The installed zip, not the checkout: no PYTHONPATH to the repository.
     env = {"BLENDER_USER_RESOURCES": str(tmp_path / "user"), "PYTHONPATH": ""}
-    res = run_check("install_check.py", built_zip, env=env, cwd=tmp_path)
+    res = run_check("install_check.py", built_zip, tmp_path / "render.png", env=env, cwd=tmp_path)
     assert res["enabled"]
     inst = res["installed"]
     assert {"add_sea", "generate_normal_map", "update_sea"} <= set(inst["operators"])
@@ -48,6 +48,7 @@ def test_install_enable_disable_reenable(built_zip, tmp_path, root):
     assert res["node_groups_module"] == "bl_ext.user_default.seawater.node_groups"
     assert {"SeaWater Sea", "SeaWater Surface", "SeaWater Fresnel", "SeaWater Beckmann"} <= set(res["node_groups"])
     assert res["sea_vertices"] == 16 * 16
+    assert 0.02 < res["render_mean"] < 0.98  # the installed add-on's sea renders (not black, not blank)
     # disabling leaves nothing behind; re-enabling restores everything
     assert res["disabled"] == res["baseline"]
     assert res["reenabled"] == inst
