@@ -86,3 +86,14 @@ def test_the_preview_shows_the_nodes_foam_without_choppiness(scene, fast_sea):
     fast_sea.modifiers[0].show_viewport = False
     preview = sea_object.evaluated_attribute(fast_playback.preview_of(fast_sea), node_groups.sea.ATTR_FOAM)
     assert nodes.min() == pytest.approx(1.0) and np.allclose(preview, nodes)
+
+
+def test_an_invalid_fast_sea_sets_its_error_once_and_the_frame_handler_skips_it(scene, fast_sea):
+    fast_sea.seawater.min_wavelength = 500.0  # above max_wavelength: the properties allow the pair
+    error = fast_sea.seawater.error
+    assert error.startswith("min_wavelength: expected")
+    for frame in (2, 3, 4):
+        scene.frame_set(frame)  # the handler must not raise, nor rewrite the message each frame
+    assert fast_sea.seawater.error == error
+    fast_sea.seawater.min_wavelength = 1.0  # the edit that fixes it clears the error
+    assert fast_sea.seawater.error == ""

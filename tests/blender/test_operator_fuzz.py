@@ -148,6 +148,9 @@ def test_saved_presets_round_trip(sea, reliability):
     sea.seawater.wind_speed, sea.seawater.seed = 4.0, 1
     bpy.ops.script.execute_preset(filepath=f"{folder}/{files[0]}", menu_idname="SEAWATER_MT_sea_presets")
     assert sea.seawater.wind_speed == pytest.approx(13.5) and sea.seawater.seed == 77
+    # the panel's "-": removes the preset picked last (the menu's label names it)
+    assert bpy.ops.seawater.add_sea_preset(remove_active=True) == {"FINISHED"}
+    assert [f for f in os.listdir(folder) if f.endswith(".py")] == []
     tried = 0
     for name in WEIRD["STRING"]:
         tried += 1

@@ -44,6 +44,7 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
         row = layout.row(align=True)
         row.menu("SEAWATER_MT_sea_presets", text="Presets")
         row.operator("seawater.add_sea_preset", text="", icon="ADD")
+        row.operator("seawater.add_sea_preset", text="", icon="REMOVE").remove_active = True  # the one last picked
         layout.prop(s, "playback")
         for spec in SEA_SPECS:
             layout.prop(s, spec.name)
