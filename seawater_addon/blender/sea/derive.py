@@ -63,10 +63,10 @@ def on_load(_filepath=None):
         traceback.print_exc()
 
 
-def _follow_frame_rate(scene):
+def _follow_frame_rate(scene, objects):
     """A sea whose material scrolls its detail map for another frame rate is derived again."""
     rate = shading.frame_rate(scene)
-    for obj in scene.objects:
+    for obj in objects:
         material = obj.active_material
         derived_for = material.get(shading.FRAME_RATE) if material is not None else None
         stale = derived_for is not None and abs(derived_for - rate) > 1e-9
@@ -75,20 +75,38 @@ def _follow_frame_rate(scene):
             update_sea(obj, scene)
 
 
-def _follow_material_slots(scene):
-    for obj in scene.objects:
+def _follow_material_slots(scene, objects):
+    for obj in objects:
         if sea_object.is_sea(obj):
             sea_object.follow_material_slot(obj)
 
 
+_COUNTS: dict = {}  # scene -> how many objects it had when the handler last looked at all of them
+
+
+def _objects_to_check(scene, depsgraph):
+    """The objects an edit may have touched: those the depsgraph updated (a move, a rename, a
+    new material), or all of them when objects came or went or a scene setting changed (a
+    duplicate, a delete, the frame rate). A drag in a scene of 5000 objects then costs a look at
+    one object per update, not at 5000 (measured: 31 ms a depsgraph update when it looked at all)."""
+    n = len(scene.objects)
+    key = scene.as_pointer()
+    if depsgraph is None or _COUNTS.get(key) != n or depsgraph.id_type_updated("SCENE"):
+        _COUNTS[key] = n
+        return list(scene.objects)
+    return [u.id.original for u in depsgraph.updates if isinstance(u.id, bpy.types.Object)]
+
+
 @persistent
-def on_depsgraph_update(scene, _depsgraph=None):
+def on_depsgraph_update(scene, depsgraph=None):
     """After any edit (rename, duplicate, delete, a new sun): the sun's link and the Fast
     playback previews follow what the artist did."""
-    for check in (sun_link.check, fast_playback.sync, _follow_frame_rate, _follow_material_slots):
-        # A handler must not raise: a failure is reported on stderr.
-        try:
-            check(scene)
-        except Exception:  # noqa: BLE001  reported, not hidden
-            print(f"seawater: {check.__module__}.{check.__name__} failed:", file=sys.stderr)
-            traceback.print_exc()
+    # A handler must not raise: a failure is reported on stderr.
+    try:
+        sun_link.check(scene)
+        objects = _objects_to_check(scene, depsgraph)
+        for check in (fast_playback.sync, _follow_frame_rate, _follow_material_slots):
+            check(scene, objects)
+    except Exception:  # noqa: BLE001  reported, not hidden
+        print("seawater: could not bring the scene's seas up to date after an edit:", file=sys.stderr)
+        traceback.print_exc()

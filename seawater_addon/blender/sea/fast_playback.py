@@ -97,10 +97,10 @@ def disable(obj):
         mod.show_viewport = True
 
 
-def sync(scene):
+def sync(scene, objects):
     """Keep previews matched to their seas after the artist's edits: a duplicated Fast sea gets
     its own preview, a deleted one's preview goes, a preview whose sea is back on nodes goes."""
-    for obj in list(scene.objects):
+    for obj in list(objects):
         s = obj.seawater
         if s.preview_of is not None or obj.get("seawater_preview_of"):
             owner = s.preview_of
