@@ -30,13 +30,6 @@ def set_modifier_input(mod, identifier, value):
         mod[identifier] = value
 
 
-def modifier_input_path(mod, identifier):
-    """The data path (from the object) of a modifier input, for drivers and keyframes."""
-    if _RNA_INPUTS:
-        return f'modifiers["{mod.name}"].properties.inputs.{identifier}.value'
-    return f'modifiers["{mod.name}"]["{identifier}"]'
-
-
 # EEVEE's engine id: 4.2-4.5 ship the rewrite as "BLENDER_EEVEE_NEXT"; 5.0 renamed it back.
 EEVEE_ENGINE = "BLENDER_EEVEE_NEXT" if VERSION < (5, 0, 0) else "BLENDER_EEVEE"
 

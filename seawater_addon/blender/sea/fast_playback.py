@@ -106,7 +106,7 @@ def sync(scene, objects):
             owner = s.preview_of
             if (
                 owner is None
-                or owner.name not in scene.objects
+                or scene.objects.get(owner.name) is not owner
                 or preview_of(owner) is not obj
                 or (owner.seawater.playback != "NUMPY")
             ):
