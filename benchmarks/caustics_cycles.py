@@ -36,7 +36,15 @@ DEPTH = 2.5
 SUN = np.array([0.25, 0.1, 1.0])
 IOR = 1.333
 PARAMS = SeaParams(
-    size=TILE, resolution=321, waves=12, tile=True, max_wavelength=TILE, min_wavelength=0.6, wind_speed=6.0, seed=11
+    extent="PATCH",
+    size=TILE,
+    resolution=321,
+    waves=12,
+    tile=True,
+    max_wavelength=TILE,
+    min_wavelength=0.6,
+    wind_speed=6.0,
+    seed=11,
 )
 
 

@@ -29,7 +29,16 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def caustics_cost(quick):
-    p = SeaParams(size=12.0, resolution=128, waves=24, tile=True, wind_speed=4.0, choppiness=0.3, max_wavelength=12.0)
+    p = SeaParams(
+        extent="PATCH",
+        size=12.0,
+        resolution=128,
+        waves=24,
+        tile=True,
+        wind_speed=4.0,
+        choppiness=0.3,
+        max_wavelength=12.0,
+    )
     ws = W.as_stored(W.make_waves(p))
     rows = []
     for size in (256,) if quick else (256, 512):
@@ -62,7 +71,9 @@ def foam_cost(scene, quick):
             _clear()
             obj = sea_object.create_sea(
                 scene.collection,
-                SeaParams(resolution=res, waves=16, choppiness=1.5, foam_fade=fade, foam_history=history),
+                SeaParams(
+                    extent="PATCH", resolution=res, waves=16, choppiness=1.5, foam_fade=fade, foam_history=history
+                ),
             )
             times[(fade, history)] = (frame_cost(scene), bake_cost(scene, obj))
         base = times[(0.0, 1)][0]

@@ -11,7 +11,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import caustics_cycles, effects, normal_maps, sea_eval, shader_cost
+from . import caustics_cycles, effects, horizon, normal_maps, sea_eval, shader_cost
 from .common import machine, write_json
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -89,6 +89,8 @@ def markdown(data):
             f"| {r['engine']} | {r['samples']} | {r['resolution'][0]}x{r['resolution'][1]} | "
             f"{r['sea_ms']:.0f} | {r['principled_ms']:.0f} | {r['ratio']:.2f}x |"
         )
+    if "horizon" in data:
+        out += ["", horizon.markdown(data["horizon"]).rstrip("\n")]
     if "effects" in data:
         out += ["", effects.markdown(data["effects"]).rstrip("\n")]
     if "caustics_cycles" in data:
@@ -106,6 +108,7 @@ def main():
     data = {"date": time.strftime("%Y-%m-%d"), "machine": None}
     data.update(sea_eval.run(a.quick))
     data["figure9"] = sea_eval.figure9(a.quick)
+    data["horizon"] = horizon.run(a.quick)
     data["normal_maps"] = normal_maps.run(a.quick)
     data["shader_cost"] = shader_cost.run(ROOT, a.quick)
     data["effects"] = effects.run(a.quick)

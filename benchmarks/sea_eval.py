@@ -35,7 +35,7 @@ def ours(scene, resolution, waves, playback="NODES", choppiness=0.5, foam=False)
     """Frame cost of our sea with its Geometry Nodes or its numpy playback. The nodes always
     compute foam; the numpy preview only for a material that shows it (``foam``)."""
     _clear()
-    params = SeaParams(resolution=resolution, waves=waves, size=200.0, choppiness=choppiness)
+    params = SeaParams(extent="PATCH", resolution=resolution, waves=waves, size=200.0, choppiness=choppiness)
     obj = sea_object.create_sea(scene.collection, params, material=shading.sea_material(params) if foam else None)
     obj.seawater.playback = playback
     ms = frame_cost(scene)
@@ -64,7 +64,8 @@ def baked(scene, resolution, waves, choppiness=0.5):
     """Frame cost of our sea played from its Geometry Nodes bake (seawater.bake_sea)."""
     _clear()
     obj = sea_object.create_sea(
-        scene.collection, SeaParams(resolution=resolution, waves=waves, size=200.0, choppiness=choppiness)
+        scene.collection,
+        SeaParams(extent="PATCH", resolution=resolution, waves=waves, size=200.0, choppiness=choppiness),
     )
     bpy.context.view_layer.objects.active = obj
     scene.frame_start, scene.frame_end = 1, BAKED_FRAMES[-1]

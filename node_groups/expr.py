@@ -259,6 +259,23 @@ def floor(x) -> Value:
     return _math(x.b, "FLOOR", x) if _is_node(x) else np.floor(x)
 
 
+def ceil(x) -> Value:
+    return _math(x.b, "CEIL", x) if _is_node(x) else np.ceil(x)
+
+
+def absolute(x) -> Value:
+    return _math(x.b, "ABSOLUTE", x) if _is_node(x) else np.abs(x)
+
+
+def log2(x) -> Value:
+    return _math(x.b, "LOGARITHM", x, 2.0) if _is_node(x) else np.log2(x)
+
+
+def exp2(x) -> Value:
+    """2 ** x (Math POWER with base 2)."""
+    return _math(x.b, "POWER", 2.0, x) if _is_node(x) else np.exp2(x)
+
+
 def equal(a, c) -> Value:
     """1.0 where a and c differ by less than 0.5 (integers stored as floats), else 0.0."""
     if _is_node(a, c):

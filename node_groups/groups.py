@@ -28,6 +28,7 @@ _SOCKET = {
     "COLOR": "NodeSocketColor",
     "SHADER": "NodeSocketShader",
     "MATERIAL": "NodeSocketMaterial",
+    "OBJECT": "NodeSocketObject",
 }
 
 

@@ -10,22 +10,27 @@ with Blender alone. Needs bpy (only when called).
 
 from __future__ import annotations
 
-from . import expr, waves
+from . import expr, lod, waves
 from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 3  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 4  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
+# 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
-ACCUMULATED = ("H", "Dx", "Dy", "Jxx", "Jyy", "Jxy")
+ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
 
 # Attributes the shader reads.
 ATTR_HEIGHT = "seawater_height"
 ATTR_FOAM = "seawater_foam"
 ATTR_JACOBIAN = "seawater_jacobian"
+ATTR_LOST_SLOPE = "seawater_slope_lost"  # mean-square slope the horizon sea's fade left to the shader
+ATTR_DETAIL_LOST = "seawater_detail_lost"  # 1 where a horizon sea's pixels are too wide for the detail map
 UV_MAP = "UVMap"
+EXTENTS = ("PATCH", "HORIZON")  # the Extent input's values, in order
+_SEAM = "seawater_seam"  # the horizon levels' vertices to weld (removed once welded)
 
 INPUTS = (
     ("Wave Table", "GEOMETRY", None),
@@ -39,6 +44,12 @@ INPUTS = (
     ("Foam Softness", "FLOAT", 0.3),
     ("Foam Fade", "FLOAT", 0.0),
     ("Foam History", "INT", 6),
+    ("Extent", "INT", 0, 0, 1),  # EXTENTS; 0 (a patch) for seas made before there was a choice
+    ("Camera", "OBJECT", None),
+    ("Use Scene Camera", "BOOL", True),
+    ("Detail", "FLOAT", 40.0),
+    ("Pixel Angle", "FLOAT", 3.75e-4),
+    ("Min Wavelength", "FLOAT", 1.0),
     ("Material", "MATERIAL", None),
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
@@ -61,25 +72,40 @@ def _build(tree):
     for axis in ("X", "Y"):
         b.link(gin.outputs["Size"], grid.inputs[f"Size {axis}"])
         b.link(gin.outputs["Resolution"], grid.inputs[f"Vertices {axis}"])
+    horizon = greater(inp("Extent"), 0.5)
+    cam = _camera(b, gin)
+    flat = _pick(b, "GEOMETRY", horizon, grid.outputs["Mesh"], _horizon_levels(b, inp, cam), depth=60)
+
     pos = b.node("GeometryNodeInputPosition", depth=1)
     sep = b.node("ShaderNodeSeparateXYZ", depth=2)
     b.link(pos.outputs["Position"], sep.inputs["Vector"])
     x, y = S(b, sep.outputs["X"]), S(b, sep.outputs["Y"])
+    dxr, dyr = x - cam["x"], y - cam["y"]
 
     # UV = rest position / size + 1/2, the grid's own UVs: read from the point positions it
-    # costs a gather per corner, a third of evaluating the grid's "UV Map" field there.
+    # costs a gather per corner, a third of evaluating the grid's "UV Map" field there. A horizon
+    # sea's rest positions are world lattice points, so its UVs stay put when the camera moves.
     inv = 1.0 / inp("Size")
-    scale = b.node("ShaderNodeCombineXYZ", depth=3)
+    scale = b.node("ShaderNodeCombineXYZ", depth=63)
     b.link(inv.socket, scale.inputs["X"])
     b.link(inv.socket, scale.inputs["Y"])
-    uv_vec = b.node("ShaderNodeVectorMath", depth=4, operation="MULTIPLY_ADD")
+    uv_vec = b.node("ShaderNodeVectorMath", depth=64, operation="MULTIPLY_ADD")
     b.link(pos.outputs["Position"], expr.input_socket(uv_vec, "Vector"))
     b.link(scale.outputs["Vector"], expr.input_socket(uv_vec, "Vector_001"))
     expr.input_socket(uv_vec, "Vector_002").default_value = (0.5, 0.5, 0.0)
-    uv = b.node("GeometryNodeStoreNamedAttribute", depth=5, data_type="FLOAT2", domain="CORNER")
+    uv = b.node("GeometryNodeStoreNamedAttribute", depth=65, data_type="FLOAT2", domain="CORNER")
     uv.inputs["Name"].default_value = UV_MAP
-    b.link(grid.outputs["Mesh"], uv.inputs["Geometry"])
+    b.link(flat, uv.inputs["Geometry"])
     b.link(uv_vec.outputs["Vector"], uv.inputs["Value"])
+    # The detail map's longest waves (min_wavelength) fade out where a pixel is a quarter of them
+    # wide (lod.wave_fade of twice the footprint); a patch keeps its map everywhere.
+    footprint = expr.sqrt(dxr * dxr + dyr * dyr + cam["z"] * cam["z"]) * inp("Pixel Angle")
+    lost_map = _pick(b, "FLOAT", horizon, 0.0, 1.0 - lod.wave_fade(inp("Min Wavelength"), 2.0 * footprint), depth=66)
+    detail = b.node("GeometryNodeStoreNamedAttribute", depth=67, data_type="FLOAT", domain="POINT")
+    detail.inputs["Name"].default_value = ATTR_DETAIL_LOST
+    b.link(uv.outputs["Geometry"], detail.inputs["Geometry"])
+    b.link(lost_map, detail.inputs["Value"])
+    rest = detail.outputs["Geometry"]
 
     clock = b.node("GeometryNodeInputSceneTime", depth=1)
     seconds = S(b, clock.outputs["Seconds"])
@@ -90,69 +116,210 @@ def _build(tree):
     waves_count = count.outputs["Point Count"]
     chop = inp("Choppiness")
     threshold, softness = inp("Foam Threshold"), inp("Foam Softness")
+    # Where the horizon sea's geometry is coarse, short waves fade out (lod.wave_fade); a patch
+    # carries every wave everywhere. The earth's curve drops the far sea below the horizon.
+    dx, dy = dxr, dyr
+    spacing = lod.local_spacing(lod.chebyshev(dx, dy), cam["s0"], cam["n"])
+    drop = lod.curvature_drop(dx * dx + dy * dy)
+    lod_in = {"horizon": horizon, "spacing": spacing, "drop": _pick(b, "FLOAT", horizon, 0.0, drop, depth=70)}
 
     # The choppy sea sums six terms per wave; the paper's pure height field (choppiness 0)
     # needs only H, and its Jacobian is 1 everywhere. A Switch on a single value evaluates
     # only the branch it picks, so the default sea pays for one term per wave, not six.
-    acc = _wave_sum(b, gin, waves_count, x, y, t, chop, ACCUMULATED, depth=4)
+    acc = _wave_sum(b, gin, waves_count, x, y, t, chop, ACCUMULATED, lod_in, depth=74)
     J = waves.jacobian(acc["Jxx"], acc["Jyy"], acc["Jxy"])
     choppy = _displace(
         b,
-        uv.outputs["Geometry"],
+        rest,
         (acc["Dx"], acc["Dy"], acc["H"]),
         J,
-        _remembered_foam(b, gin, inp, waves_count, x, y, t, chop, J),
-        depth=14,
+        _remembered_foam(b, gin, inp, waves_count, x, y, t, chop, J, lod_in),
+        acc["Lost"],
+        lod_in,
+        waves.surface_normal(acc["Gx"], acc["Gy"], acc["Jxx"], acc["Jyy"], acc["Jxy"]),
+        depth=110,
     )
-    flat = _wave_sum(b, gin, waves_count, x, y, t, chop, ("H",), depth=30)
-    one = S(b, b.node("ShaderNodeValue", depth=30).outputs["Value"])
+    pure_sum = _wave_sum(b, gin, waves_count, x, y, t, chop, ("H", "Gx", "Gy"), lod_in, depth=130)
+    one = S(b, b.node("ShaderNodeValue", depth=130).outputs["Value"])
     one.socket.node.outputs["Value"].default_value = 1.0
-    pure = _displace(
-        b, uv.outputs["Geometry"], (None, None, flat["H"]), one, waves.foam_amount(one, threshold, softness), depth=40
-    )
-    switch = b.node("GeometryNodeSwitch", depth=50, input_type="GEOMETRY")
+    foam = waves.foam_amount(one, threshold, softness)
+    flat_normal = waves.surface_normal(pure_sum["Gx"], pure_sum["Gy"], 0.0, 0.0, 0.0)
+    pure = _displace(b, rest, (None, None, pure_sum["H"]), one, foam, pure_sum["Lost"], lod_in, flat_normal, depth=140)
+    switch = b.node("GeometryNodeSwitch", depth=150, input_type="GEOMETRY")
     b.link(greater(chop, 0.0).socket, switch.inputs["Switch"])
     b.link(pure, switch.inputs["False"])
     b.link(choppy, switch.inputs["True"])
 
-    smooth = b.node("GeometryNodeSetShadeSmooth", depth=51)
+    smooth = b.node("GeometryNodeSetShadeSmooth", depth=151)
     b.link(switch.outputs["Output"], smooth.inputs["Geometry"])
-    material = b.node("GeometryNodeSetMaterial", depth=52)
+    material = b.node("GeometryNodeSetMaterial", depth=152)
     b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
     b.link(gin.outputs["Material"], material.inputs["Material"])
     # A bake stores the finished sea per frame (seawater.bake_sea); unbaked it passes through.
-    bake = b.node("GeometryNodeBake", depth=53)
+    bake = b.node("GeometryNodeBake", depth=153)
     bake.bake_items.new("GEOMETRY", "Geometry")
     b.link(material.outputs["Geometry"], bake.inputs["Geometry"])
-    gout = b.node("NodeGroupOutput", depth=54)
+    gout = b.node("NodeGroupOutput", depth=154)
     b.link(bake.outputs["Geometry"], gout.inputs["Geometry"])
     return tree
 
 
-def _displace(b, geometry, offset, J, foam, depth):
-    """Capture (Dx, Dy, H), the Jacobian and the foam once at the rest positions (one
-    evaluation of the wave sum, shared cos/sin terms), store what the shader reads and move
-    the grid. A None offset component is 0. Returns the geometry socket."""
+def _pick(b, kind, condition, if_false, if_true, depth):
+    """A Switch on a single value: only the picked input is evaluated."""
+    switch = b.node("GeometryNodeSwitch", depth=depth, input_type=kind)
+    b.link(condition.socket, switch.inputs["Switch"])
+    for name, value in (("False", if_false), ("True", if_true)):
+        if isinstance(value, expr.Sock):
+            b.link(value.socket, switch.inputs[name])
+        elif isinstance(value, (int, float, tuple)):
+            switch.inputs[name].default_value = value
+        else:
+            b.link(value, switch.inputs[name])
+    return switch.outputs["Output"]
+
+
+def _camera(b, gin):
+    """The followed camera in the sea's own space and the level layout it sets (lod)."""
+    S = expr.Sock
+    active = b.node("GeometryNodeInputActiveCamera", depth=1)
+    which = b.node("GeometryNodeSwitch", depth=2, input_type="OBJECT")
+    b.link(gin.outputs["Use Scene Camera"], which.inputs["Switch"])
+    b.link(gin.outputs["Camera"], which.inputs["False"])
+    b.link(active.outputs["Active Camera"], which.inputs["True"])
+    info = b.node("GeometryNodeObjectInfo", depth=3, transform_space="RELATIVE")
+    b.link(which.outputs["Output"], info.inputs["Object"])
+    loc = b.node("ShaderNodeSeparateXYZ", depth=4)
+    b.link(info.outputs["Location"], loc.inputs["Vector"])
+    cx, cy, cz = (S(b, loc.outputs[a]) for a in "XYZ")
+    detail, angle = S(b, gin.outputs["Detail"]), S(b, gin.outputs["Pixel Angle"])
+    height = lod.camera_height(cz)
+    n = lod.ring_cells(detail, angle)
+    s0 = lod.finest_spacing(height, detail, angle, S(b, gin.outputs["Min Wavelength"]))
+    return {"x": cx, "y": cy, "z": cz, "n": n, "s0": s0, "levels": lod.level_count(height, s0, n)}
+
+
+def _horizon_levels(b, inp, cam):
+    """The flat horizon sea: the levels of node_groups.lod, their seams welded. Returns the
+    geometry socket.
+
+    One (2n + 1)^2 grid is instanced once per level and realised: a vertex's level and lattice
+    indices follow from its index, so positions are exact lattice points and nothing joins the
+    levels one by one (a repeat zone joining level after level cost ~4x the vertices)."""
+    S = expr.Sock
+    n, s0, levels = cam["n"], cam["s0"], cam["levels"]
+    side = 2.0 * n + 1.0
+    grid = b.node("GeometryNodeMeshGrid", depth=20)
+    b.link(side.socket, grid.inputs["Vertices X"])
+    b.link(side.socket, grid.inputs["Vertices Y"])
+    points = b.node("GeometryNodePoints", depth=20)
+    b.link(levels.socket, points.inputs["Count"])
+    inst = b.node("GeometryNodeInstanceOnPoints", depth=21)
+    b.link(points.outputs["Points"], inst.inputs["Points"])
+    b.link(grid.outputs["Mesh"], inst.inputs["Instance"])
+    real = b.node("GeometryNodeRealizeInstances", depth=22)
+    b.link(inst.outputs["Instances"], real.inputs["Geometry"])
+
+    index = S(b, b.node("GeometryNodeInputIndex", depth=22).outputs["Index"])
+    level = expr.floor(index / (side * side))
+    local = index - level * (side * side)
+    col = expr.floor(local / side)  # the grid numbers its vertices column by column
+    row = local - col * side
+    s = lod.level_spacing(s0, level)
+    cx, cy = lod.level_center(cam["x"], s), lod.level_center(cam["y"], s)
+    # Lattice indices, integers held exactly in floats: every position is index x spacing, so
+    # levels and collapsed vertices that meet compute the very same float.
+    ix = lod.center_index(cam["x"], s) + (col - n)
+    iy = lod.center_index(cam["y"], s) + (row - n)
+    lx, ly = ix * s, iy * s
+    to_cam = lod.chebyshev(lx - cam["x"], ly - cam["y"])
+    m = lod.morph(to_cam, s, n) * greater(levels - 1.0, level)  # the last level has none to morph into
+    moved = b.node("ShaderNodeCombineXYZ", depth=40)
+    b.link(((ix - lod.odd(ix) * m) * s).socket, moved.inputs["X"])
+    b.link(((iy - lod.odd(iy) * m) * s).socket, moved.inputs["Y"])
+    # Each level's hole is the previous level's square: its vertices strictly inside go, and with
+    # them every face of the hole (the hole is at least two cells wide), none outside it.
+    prev = 0.5 * s
+    pcx, pcy = lod.level_center(cam["x"], prev), lod.level_center(cam["y"], prev)
+    to_prev = lod.chebyshev(lx - pcx, ly - pcy) - n * prev
+    inside = greater(-0.5 * s, to_prev) * greater(level, 0.5)
+    # Welded: each level's outer edge (fully morphed onto the next level's lattice) and the edge
+    # of the hole it lands on. Only these (a weld of every vertex costs ~1 us each),
+    hole_edge = greater(1e-3 * s, expr.absolute(to_prev)) * greater(level, 0.5)
+    outer_edge = greater(1e-3 * s, expr.absolute(lod.chebyshev(lx - cx, ly - cy) - n * s))
+    seam = b.node("GeometryNodeStoreNamedAttribute", depth=42, data_type="BOOLEAN", domain="POINT")
+    seam.inputs["Name"].default_value = _SEAM
+    b.link(real.outputs["Geometry"], seam.inputs["Geometry"])
+    # and the fully morphed rows, whose odd vertices collapsed onto even ones (a cell nearer).
+    collapsed = greater(to_cam / s + 1.01, n - 1.0)
+    b.link(expr.maximum(expr.maximum(outer_edge, hole_edge), collapsed).socket, seam.inputs["Value"])
+    setpos = b.node("GeometryNodeSetPosition", depth=43)
+    b.link(seam.outputs["Geometry"], setpos.inputs["Geometry"])
+    b.link(moved.outputs["Vector"], setpos.inputs["Position"])
+    cut = b.node("GeometryNodeDeleteGeometry", depth=44, domain="POINT", mode="ALL")
+    b.link(setpos.outputs["Geometry"], cut.inputs["Geometry"])
+    b.link(inside.socket, cut.inputs["Selection"])
+
+    weld = b.node("GeometryNodeMergeByDistance", depth=52)
+    b.link(cut.outputs["Geometry"], weld.inputs["Geometry"])
+    b.link((1e-3 * s0).socket, weld.inputs["Distance"])
+    b.link(_named(b, _SEAM, depth=51, kind="BOOLEAN"), weld.inputs["Selection"])
+    drop = b.node("GeometryNodeRemoveAttribute", depth=53)
+    b.link(weld.outputs["Geometry"], drop.inputs["Geometry"])
+    drop.inputs["Name"].default_value = _SEAM
+    return drop.outputs["Geometry"]
+
+
+def _named(b, name, depth, kind="FLOAT"):
+    attr = b.node("GeometryNodeInputNamedAttribute", depth=depth, data_type=kind)
+    attr.inputs["Name"].default_value = name
+    return attr.outputs["Attribute"]
+
+
+def _displace(b, geometry, offset, J, foam, lost, lod_in, normal, depth):
+    """Capture (Dx, Dy, H), the Jacobian, the foam and the slope the fade lost once at the rest
+    positions (one evaluation of the wave sum, shared cos/sin terms), store what the shader reads
+    and move the grid, lowered by the earth's curve. A None offset component is 0.
+
+    A horizon sea gets the surface's own normal (waves.surface_normal) as its custom normal:
+    where a level morphs into the next, collapsing vertices leave sliver triangles whose
+    angle-weighted mesh normals would be noise, and the analytic normal is the same on both sides
+    of a seam. Returns the geometry socket."""
+    S = expr.Sock
+    drop = lod_in["drop"]
     vec = b.node("ShaderNodeCombineXYZ", depth=depth - 1)
-    for axis, term in zip(("X", "Y", "Z"), offset, strict=True):
+    dx, dy, h = offset
+    for axis, term in (("X", dx), ("Y", dy)):
         if term is not None:
             b.link(term.socket, vec.inputs[axis])
     cap = b.node("GeometryNodeCaptureAttribute", depth=depth, domain="POINT")
-    cap.capture_items.new("VECTOR", "Offset")
-    cap.capture_items.new("FLOAT", "Jacobian")
-    cap.capture_items.new("FLOAT", "Foam")
+    for kind, name in (("VECTOR", "Offset"), ("FLOAT", "Height"), ("FLOAT", "Jacobian"), ("FLOAT", "Foam")):
+        cap.capture_items.new(kind, name)
+    cap.capture_items.new("FLOAT", "Lost")
+    cap.capture_items.new("VECTOR", "Normal")
+    nvec = b.node("ShaderNodeCombineXYZ", depth=depth - 1)
+    for axis, term in zip("XYZ", normal, strict=True):
+        if isinstance(term, expr.Sock):
+            b.link(term.socket, nvec.inputs[axis])
+        else:
+            nvec.inputs[axis].default_value = float(term)
+    # A patch keeps Blender's own normals: its normal is not captured, so not computed.
+    b.link(
+        _pick(b, "VECTOR", lod_in["horizon"], (0.0, 0.0, 1.0), S(b, nvec.outputs["Vector"]), depth=depth - 1),
+        cap.inputs["Normal"],
+    )
+    b.link((h - expr.Sock(b, drop)).socket, vec.inputs["Z"])
     b.link(geometry, cap.inputs["Geometry"])
     b.link(vec.outputs["Vector"], cap.inputs["Offset"])
+    b.link(h.socket, cap.inputs["Height"])
     b.link(J.socket, cap.inputs["Jacobian"])
     b.link(foam.socket, cap.inputs["Foam"])
-    off = cap.outputs["Offset"]
-    height = b.node("ShaderNodeSeparateXYZ", depth=depth + 1)
-    b.link(off, height.inputs["Vector"])
+    b.link(lost.socket, cap.inputs["Lost"])
     geo = cap.outputs["Geometry"]
     values = (
-        (ATTR_HEIGHT, height.outputs["Z"]),
+        (ATTR_HEIGHT, cap.outputs["Height"]),
         (ATTR_JACOBIAN, cap.outputs["Jacobian"]),
         (ATTR_FOAM, cap.outputs["Foam"]),
+        (ATTR_LOST_SLOPE, cap.outputs["Lost"]),
     )
     for i, (name, value) in enumerate(values):
         store = b.node("GeometryNodeStoreNamedAttribute", depth=depth + 2 + i, data_type="FLOAT", domain="POINT")
@@ -160,22 +327,28 @@ def _displace(b, geometry, offset, J, foam, depth):
         b.link(geo, store.inputs["Geometry"])
         b.link(value, store.inputs["Value"])
         geo = store.outputs["Geometry"]
-    setpos = b.node("GeometryNodeSetPosition", depth=depth + 5)
+    setpos = b.node("GeometryNodeSetPosition", depth=depth + 7)
     b.link(geo, setpos.inputs["Geometry"])
-    b.link(off, setpos.inputs["Offset"])
-    return setpos.outputs["Geometry"]
+    b.link(cap.outputs["Offset"], setpos.inputs["Offset"])
+    custom = b.node("GeometryNodeSetMeshNormal", depth=depth + 8, mode="FREE", domain="POINT")
+    b.link(setpos.outputs["Geometry"], custom.inputs["Mesh"])
+    b.link(cap.outputs["Normal"], custom.inputs["Custom Normal"])
+    return _pick(b, "GEOMETRY", lod_in["horizon"], setpos.outputs["Geometry"], custom.outputs["Mesh"], depth=depth + 9)
 
 
-def _wave_sum(b, gin, count, x, y, t, chop, names, depth):
-    """Sums of the named wave terms (of waves.wave_factors) over the wave table: a repeat zone."""
+def _wave_sum(b, gin, count, x, y, t, chop, names, lod_in, depth):
+    """Sums of the named wave terms (of waves.wave_factors) over the wave table, and the slope the
+    horizon sea's fade left out ("Lost"): a repeat zone."""
     S = expr.Sock
     zin = b.node("GeometryNodeRepeatInput", depth=depth)
-    zout = b.node("GeometryNodeRepeatOutput", depth=depth + 8)
+    zout = b.node("GeometryNodeRepeatOutput", depth=depth + 12)
     zin.pair_with_output(zout)
-    for name in names:
+    zout.repeat_items.clear()
+    items = (*names, "Lost")
+    for name in items:
         zout.repeat_items.new("FLOAT", name)
     b.link(count, zin.inputs["Iterations"])
-    for name in names:
+    for name in items:
         zin.inputs[name].default_value = 0.0
     column = {}
     for name in WAVE_COLUMNS:
@@ -187,27 +360,33 @@ def _wave_sum(b, gin, count, x, y, t, chop, names, depth):
         b.link(zin.outputs["Iteration"], sample.inputs["Index"])
         column[name] = S(b, sample.outputs["Value"])
     amp, kx, ky, omega, phase = (column[c] for c in WAVE_COLUMNS)
-    factors = dict(zip(TERMS, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop), strict=True))
+    # A patch takes the unfaded branch: nothing of the fade is evaluated for it.
+    w = lod.wave_fade(waves.wavelength(kx, ky), lod_in["spacing"])
+    fade = S(b, _pick(b, "FLOAT", lod_in["horizon"], 1.0, w, depth=depth + 4))
+    factors = dict(zip(TERMS, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop, fade), strict=True))
     for name in names:
         b.link(waves.accumulate(S(b, zin.outputs[name]), factors[name]).socket, zout.inputs[name])
-    return {name: S(b, zout.outputs[name]) for name in names}
+    lost = S(b, _pick(b, "FLOAT", lod_in["horizon"], 0.0, lod.lost_slope(amp, kx, ky, w), depth=depth + 4))
+    b.link((S(b, zin.outputs["Lost"]) + lost).socket, zout.inputs["Lost"])
+    return {name: S(b, zout.outputs[name]) for name in items}
 
 
-def _remembered_foam(b, gin, inp, count, x, y, t, chop, J):
+def _remembered_foam(b, gin, inp, count, x, y, t, chop, J, lod_in):
     """Foam now, or the most a past instant left, faded (waves.foam_remembered): an outer repeat
     zone over the history instants around an inner one over the waves."""
     S = expr.Sock
     threshold, softness = inp("Foam Threshold"), inp("Foam Softness")
     history, fade = inp("Foam History"), inp("Foam Fade")
-    zin = b.node("GeometryNodeRepeatInput", depth=14)
-    zout = b.node("GeometryNodeRepeatOutput", depth=26)
+    zin = b.node("GeometryNodeRepeatInput", depth=90)
+    zout = b.node("GeometryNodeRepeatOutput", depth=108)
     zin.pair_with_output(zout)
+    zout.repeat_items.clear()
     zout.repeat_items.new("FLOAT", "Foam")
     b.link(waves.foam_history_samples(history, fade).socket, zin.inputs["Iterations"])
     b.link(waves.foam_amount(J, threshold, softness).socket, zin.inputs["Foam"])
     k = S(b, zin.outputs["Iteration"]) + 1.0
     tk = waves.foam_history_time(t, k, history, fade)
-    past = _wave_sum(b, gin, count, x, y, tk, chop, ("Jxx", "Jyy", "Jxy"), depth=16)
+    past = _wave_sum(b, gin, count, x, y, tk, chop, ("Jxx", "Jyy", "Jxy"), lod_in, depth=92)
     amount_k = waves.foam_amount(waves.jacobian(past["Jxx"], past["Jyy"], past["Jxy"]), threshold, softness)
     b.link(waves.foam_remembered(S(b, zin.outputs["Foam"]), amount_k, k, history).socket, zout.inputs["Foam"])
     return S(b, zout.outputs["Foam"])

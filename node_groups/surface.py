@@ -23,12 +23,14 @@
 from __future__ import annotations
 
 from . import expr, optics
-from .expr import Sock, dot, equal, maximum, normalize, scale, splat, vexp, vmix
+from .expr import Sock, dot, equal, maximum, normalize, scale, splat, sqrt, vexp, vmix
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 6  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 7  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
+# 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
+#    Detail Lost, where its pixels are too wide for the detail map
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -53,6 +55,9 @@ INPUTS = (
     ("Foam Amount", "FLOAT", 0.0, 0.0, 1.0),
     ("Foam Color", "COLOR", (0.9, 0.92, 0.92, 1.0)),
     ("Debug", "INT", 0, 0, 10),
+    # Added last: drivers address the inputs by index (the sun's highlight), so new ones go at the end.
+    ("Slope Variance", "FLOAT", 0.0, 0.0, 10.0),
+    ("Detail Lost", "FLOAT", 0.0, 0.0, 1.0),
 )
 # Terms also available as plain values, for AOV passes (compiled only where something uses them).
 PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
@@ -96,7 +101,8 @@ def _build(tree):
     geo = b.node("ShaderNodeNewGeometry", depth=0)
     N_geo = Sock(b, geo.outputs["Normal"], vector=True)
     V = Sock(b, geo.outputs["Incoming"], vector=True)
-    N = normalize(vmix(N_geo, inp("Normal", True), inp("Use Normal Map")))
+    # A horizon sea's far pixels are wider than the detail map's waves: the map fades out there.
+    N = normalize(vmix(N_geo, inp("Normal", True), inp("Use Normal Map") * (1.0 - inp("Detail Lost"))))
     I = scale(V, -1.0)
     L = normalize(inp("Sun Direction", True))
     ior = inp("IOR")
@@ -104,7 +110,10 @@ def _build(tree):
     R = optics.reflect(I, N)
     T, _tir = optics.refract(I, N, 1.0, ior)
     F_view, _f0 = optics.fresnel(dot(N, V), 1.0, ior)
-    spec, F, D, G = optics.cook_torrance(N, V, L, inp("Roughness"), 1.0, ior, inp("Ks"), inp("Sun Irradiance"))
+    # Beckmann's m^2 is the mean-square slope: the waves the geometry no longer carries add theirs
+    # (Bruneton, Neyret and Holzschuch 2010).
+    m = sqrt(inp("Roughness") * inp("Roughness") + maximum(inp("Slope Variance"), 0.0))
+    spec, F, D, G = optics.cook_torrance(N, V, L, m, 1.0, ior, inp("Ks"), inp("Sun Irradiance"))
 
     # Beer-Lambert down the refracted ray to a flat floor: path = depth / |T.z|.
     down = maximum(-dot(T, (0.0, 0.0, 1.0)), 1e-3)

@@ -16,7 +16,7 @@ arbitrary points, and a separable matrix form on grids, tested against both.
 
 from __future__ import annotations
 
-from .expr import clamp, cos, exp, floor, greater, maximum, muladd, safe_div, sin, sqrt
+from .expr import PI, clamp, cos, exp, floor, greater, maximum, muladd, safe_div, sin, sqrt
 
 FOAM_SPAN = 3.0  # fade times the foam history covers: older foam weighs under e^-3 (5%)
 
@@ -46,24 +46,37 @@ def wave_coefficients(amp, kx, ky, chop):
     )
 
 
-def wave_factors(x, y, t, amp, kx, ky, omega, phase, chop):
+def wave_factors(x, y, t, amp, kx, ky, omega, phase, chop, fade=None):
     """Contribution of one wave as (coefficient, cos or sin of theta) per term, in the order
     of :data:`TRIG`; each term is their product, so a sum over waves costs one multiply-add per
-    term and vertex (:func:`accumulate`)."""
+    term and vertex (:func:`accumulate`). ``fade`` (a field, see lod.wave_fade) scales the wave
+    where the geometry is too coarse to carry it."""
     theta = muladd(kx, x, muladd(ky, y, phase - omega * t))
     trig = {"cos": cos(theta), "sin": sin(theta)}
+    if fade is not None:
+        trig = {f: v * fade for f, v in trig.items()}
     return tuple((coef, trig[f]) for coef, f in zip(wave_coefficients(amp, kx, ky, chop), TRIG, strict=True))
 
 
-def wave_terms(x, y, t, amp, kx, ky, omega, phase, chop):
+def wave_terms(x, y, t, amp, kx, ky, omega, phase, chop, fade=None):
     """Contribution of one wave: (H, Dx, Dy, dH/dx, dH/dy, Jxx, Jyy, Jxy) (see wave_factors)."""
-    return tuple(coef * trig for coef, trig in wave_factors(x, y, t, amp, kx, ky, omega, phase, chop))
+    return tuple(coef * trig for coef, trig in wave_factors(x, y, t, amp, kx, ky, omega, phase, chop, fade))
+
+
+def wavelength(kx, ky):
+    return 2.0 * PI / sqrt(kx * kx + ky * ky)
 
 
 def accumulate(total, factor):
     """total + coefficient * trig: one step of a sum over waves."""
     coef, trig = factor
     return muladd(coef, trig, total)
+
+
+def surface_normal(gx, gy, jxx, jyy, jxy):
+    """The (unnormalised) normal of the displaced surface (x + Dx, y + Dy, H): the cross product of
+    its tangents (1 + Jxx, Jxy, dH/dx) and (Jxy, 1 + Jyy, dH/dy); (-dH/dx, -dH/dy, 1) when J = 0."""
+    return (jxy * gy - gx * (1.0 + jyy), gx * jxy - (1.0 + jxx) * gy, jacobian(jxx, jyy, jxy))
 
 
 def jacobian(jxx, jyy, jxy):

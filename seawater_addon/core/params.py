@@ -83,9 +83,34 @@ class Spec:
 
 SPECTRA = ("PHILLIPS", "PIERSON_MOSKOWITZ", "JONSWAP")
 
+EXTENTS = ("HORIZON", "PATCH")
+
 SEA_SPECS = (
-    Spec("size", float, 200.0, 0.0, 1e5, lo_open=True, doc="Side of the square sea patch in metres"),
-    Spec("resolution", int, 256, 2, GRID_RESOLUTION_MAX, doc="Grid vertices per side"),
+    Spec(
+        "extent",
+        str,
+        "HORIZON",
+        choices=EXTENTS,
+        doc="Horizon: a sea around the camera out to the horizon, finer near it; Patch: a square of 'size'",
+    ),
+    Spec(
+        "detail",
+        float,
+        40.0,
+        2.0,
+        512.0,
+        doc="Horizon sea: target width of its triangles on screen, pixels (smaller: more vertices)",
+    ),
+    Spec(
+        "size",
+        float,
+        200.0,
+        0.0,
+        1e5,
+        lo_open=True,
+        doc="Side of the square sea patch in metres (a horizon sea: the tile of its UV map)",
+    ),
+    Spec("resolution", int, 256, 2, GRID_RESOLUTION_MAX, doc="Patch: grid vertices per side"),
     Spec("spectrum", str, "JONSWAP", choices=SPECTRA, doc="Ocean wave spectrum"),
     Spec("waves", int, 16, 1, WAVES_MAX, doc="Number of wave components K (the detail normal map adds the small ones)"),
     Spec("seed", int, 1, 0, 2**31 - 1, doc="Random seed of directions and phases"),
@@ -121,6 +146,7 @@ class _SeaChecks:
     """Cross-field checks and loading shared by the generated SeaParams dataclass."""
 
     # Fields of the generated dataclass that the checks read, declared for the type checker.
+    extent: str
     size: float
     resolution: int
     min_wavelength: float
@@ -129,7 +155,10 @@ class _SeaChecks:
 
     @property
     def nyquist_wavelength(self):
-        """The shortest wave the grid can hold: two grid spacings."""
+        """The shortest wave the patch's grid can hold: two grid spacings (a horizon sea's grid is
+        as fine as its shortest wave near the camera, node_groups.lod)."""
+        if self.extent == "HORIZON":
+            return 0.0
         return 2.0 * self.size / (self.resolution - 1)
 
     @property

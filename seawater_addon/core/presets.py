@@ -123,7 +123,18 @@ def preset(name: str, where: str = "") -> dict:
 
 
 # What a sea preset leaves to the artist: where the sea is, how it is laid out and animated.
-LAYOUT = ("size", "resolution", "seed", "wind_direction", "tile", "loop_period", "time_scale", "time_offset")
+LAYOUT = (
+    "extent",
+    "detail",
+    "size",
+    "resolution",
+    "seed",
+    "wind_direction",
+    "tile",
+    "loop_period",
+    "time_scale",
+    "time_offset",
+)
 
 
 def preset_sea(name: str, current: dict) -> SeaParams:

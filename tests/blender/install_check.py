@@ -47,7 +47,7 @@ out["enabled"] = addon_utils.check(module)[1]
 out["installed"] = snapshot()
 out["installed"].pop("timers")
 # The installed copy builds its node groups from its own node_groups package.
-bpy.ops.seawater.add_sea(resolution=16, waves=4)
+bpy.ops.seawater.add_sea(extent="PATCH", resolution=16, waves=4)
 out["node_groups"] = sorted(g.name for g in bpy.data.node_groups if g.name.startswith("SeaWater"))
 out["node_groups_module"] = sys.modules[module + ".seawater_addon.node_library"].node_groups.__name__
 out["sea_vertices"] = len(bpy.context.active_object.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)

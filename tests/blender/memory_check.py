@@ -17,7 +17,7 @@ def rss_mib():
 out = Path(sys.argv[1])
 spec = parse_scene(
     {
-        "sea": {"resolution": 48, "waves": 8, "choppiness": 0.5},
+        "sea": {"extent": "PATCH", "resolution": 48, "waves": 8, "choppiness": 0.5},
         "floor": {"enabled": True, "depth": 3.0, "caustics": True, "caustics_size": 32},
         "render": {"engine": "CYCLES", "resolution": [24, 16], "samples": 1, "frame_start": 1, "frame_end": 250},
     },

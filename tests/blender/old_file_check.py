@@ -16,7 +16,9 @@ from seawater_addon.node_library import node_groups
 path = sys.argv[1]
 session.start()
 scene = bpy.context.scene
-obj = sea_object.create_sea(scene.collection, SeaParams(resolution=16, waves=4), material=shading.sea_material())
+obj = sea_object.create_sea(
+    scene.collection, SeaParams(extent="PATCH", resolution=16, waves=4), material=shading.sea_material()
+)
 want = sea_object.evaluated_positions(obj).tolist()
 obj_name = obj.name
 for name in (node_groups.sea.NAME, node_groups.surface.NAME):

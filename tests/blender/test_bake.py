@@ -12,7 +12,9 @@ from seawater_addon.core.params import ParameterError, SeaParams
 
 @pytest.fixture
 def sea(scene):
-    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=24, waves=8, choppiness=0.6, seed=4))
+    obj = sea_object.create_sea(
+        scene.collection, SeaParams(extent="PATCH", resolution=24, waves=8, choppiness=0.6, seed=4)
+    )
     bpy.context.view_layer.objects.active = obj
     scene.frame_start, scene.frame_end = 1, 6
     yield obj

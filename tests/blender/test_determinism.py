@@ -11,6 +11,7 @@ pytestmark = pytest.mark.slow
 
 SCENE = """
 [sea]
+extent = "PATCH"  # its detail map starts at the grid's 10 m Nyquist wave, where the seed shows
 resolution = 40
 waves = 16
 choppiness = 1.5

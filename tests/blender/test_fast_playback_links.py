@@ -13,7 +13,7 @@ from seawater_addon.node_library import node_groups
 
 @pytest.fixture
 def fast_sea(scene):
-    params = SeaParams(resolution=24, waves=6, seed=2, choppiness=0.5)
+    params = SeaParams(extent="PATCH", resolution=24, waves=6, seed=2, choppiness=0.5)
     obj = sea_object.create_sea(scene.collection, params, material=shading.sea_material(params, scene=scene))
     obj.seawater.playback = "NUMPY"
     bpy.context.view_layer.objects.active = obj

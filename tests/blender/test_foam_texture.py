@@ -13,6 +13,7 @@ from seawater_addon.core.params import SeaParams
 def _foam_scene():
     scene = bpy.data.scenes.new("foam-texture")
     params = SeaParams(
+        extent="PATCH",
         size=40.0,
         resolution=160,
         waves=24,

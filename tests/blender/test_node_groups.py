@@ -17,7 +17,9 @@ def links_into(node):
 
 def test_rebuilding_an_outdated_group_keeps_sockets_links_and_values(scene):
     mat = shading.sea_material()
-    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=8, waves=2, size=50.0), material=mat)
+    obj = sea_object.create_sea(
+        scene.collection, SeaParams(extent="PATCH", resolution=8, waves=2, size=50.0), material=mat
+    )
     node = shading.surface_node(mat)
     node.inputs["IOR"].default_value = 1.4
     before_links = links_into(node)

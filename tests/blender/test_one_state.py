@@ -11,7 +11,7 @@ from seawater_addon.blender.look import shading
 from seawater_addon.blender.sea import sea_object
 from seawater_addon.core.params import SeaParams
 
-BASE = SeaParams(resolution=32, waves=8)
+BASE = SeaParams(extent="PATCH", resolution=32, waves=8)
 
 
 def make_sea(scene, params):

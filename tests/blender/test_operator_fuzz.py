@@ -63,7 +63,7 @@ def _sea_ops():
 
 @pytest.fixture
 def sea(scene):
-    bpy.ops.seawater.add_sea(resolution=8, waves=2)
+    bpy.ops.seawater.add_sea(extent="PATCH", resolution=8, waves=2)
     return bpy.context.active_object
 
 

@@ -12,7 +12,9 @@ from seawater_addon.core.presets import PRESETS
 
 @pytest.fixture
 def sea(scene):
-    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=16, waves=4), material=shading.sea_material())
+    obj = sea_object.create_sea(
+        scene.collection, SeaParams(extent="PATCH", resolution=16, waves=4), material=shading.sea_material()
+    )
     bpy.context.view_layer.objects.active = obj
     return obj
 

@@ -48,7 +48,7 @@ def test_register_unregister_cycles_leave_nothing_behind(reliability):
 
 
 def test_seas_survive_disable_and_enable(scene):
-    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=16, waves=4, wind_speed=12.0))
+    obj = sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=16, waves=4, wind_speed=12.0))
     z = sea_object.evaluated_positions(obj)[:, 2].copy()
     seawater_addon.unregister()
     seawater_addon.register()
@@ -106,7 +106,7 @@ def test_every_panel_draws_registered_properties(scene, panel):
     from seawater_addon.blender.look import shading
 
     mat = shading.sea_material()
-    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=8, waves=2), material=mat)
+    obj = sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=8, waves=2), material=mat)
     sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
     scene.collection.objects.link(sun)
     ctx = Ctx(obj, scene)
@@ -119,7 +119,7 @@ def test_every_panel_draws_registered_properties(scene, panel):
 
 
 def test_sea_panel_lists_every_setting(scene):
-    obj = sea_object.create_sea(scene.collection, SeaParams(resolution=8, waves=2))
+    obj = sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=8, waves=2))
     log = []
     panels.SEAWATER_PT_sea.draw(type("P", (), {"layout": Recorder(log)})(), Ctx(obj, scene))
     drawn = {n for kind, n in log if kind == "prop"}

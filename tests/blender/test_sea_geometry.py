@@ -21,7 +21,7 @@ def reference(params, frame, fps=24):
 
 
 def add(scene, **kw):
-    return sea_object.create_sea(scene.collection, SeaParams(**kw))
+    return sea_object.create_sea(scene.collection, SeaParams(**{"extent": "PATCH", **kw}))
 
 
 @pytest.mark.parametrize(
@@ -29,7 +29,9 @@ def add(scene, **kw):
 )
 def test_evaluated_positions_match_numpy(scene, waves, resolution, choppiness):
     """Choppiness 0 takes the group's pure-height branch (H only), choppy seas the full sum."""
-    params = SeaParams(waves=waves, resolution=resolution, size=200.0, choppiness=choppiness, seed=waves)
+    params = SeaParams(
+        extent="PATCH", waves=waves, resolution=resolution, size=200.0, choppiness=choppiness, seed=waves
+    )
     obj = sea_object.create_sea(scene.collection, params)
     scene.frame_set(37)
     got = sea_object.evaluated_positions(obj)
@@ -67,7 +69,7 @@ def test_tiled_sea_matches_at_opposite_edges(scene):
 
 
 def test_foam_appears_exactly_where_the_jacobian_folds(scene):
-    params = SeaParams(waves=32, resolution=128, size=120.0, choppiness=2.5, wind_speed=14.0, seed=3)
+    params = SeaParams(extent="PATCH", waves=32, resolution=128, size=120.0, choppiness=2.5, wind_speed=14.0, seed=3)
     obj = sea_object.create_sea(scene.collection, params)
     scene.frame_set(20)
     foam = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM)
@@ -84,7 +86,15 @@ def test_lingering_foam_in_nodes_matches_numpy(scene, tmp_path):
     """Foam that outlives its crest (foam_fade): nodes and numpy agree on any single frame, and
     no frame needs the frames before it."""
     params = SeaParams(
-        waves=16, resolution=48, size=60.0, choppiness=2.5, wind_speed=14.0, seed=3, foam_fade=1.5, foam_history=5
+        extent="PATCH",
+        waves=16,
+        resolution=48,
+        size=60.0,
+        choppiness=2.5,
+        wind_speed=14.0,
+        seed=3,
+        foam_fade=1.5,
+        foam_history=5,
     )
     obj = sea_object.create_sea(scene.collection, params)
     scene.frame_set(37)  # straight to the frame: no history is needed
@@ -165,10 +175,10 @@ def test_a_grid_too_big_for_memory_is_refused_before_anything_exists(scene, monk
     monkeypatch.setattr(params, "available_memory", lambda: 50 * 2**20)
     before = counts()
     with pytest.raises(ParameterError, match="resolution: a 1024x1024 grid needs"):
-        sea_object.create_sea(scene.collection, SeaParams(resolution=1024))
+        sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=1024))
     # In background mode an operator's error report surfaces as RuntimeError.
     with pytest.raises(RuntimeError, match="resolution: a 1024x1024 grid needs about 160 MiB, more than the 50 MiB"):
-        bpy.ops.seawater.add_sea(resolution=1024)
+        bpy.ops.seawater.add_sea(extent="PATCH", resolution=1024)
     assert counts() == before
 
 
@@ -179,12 +189,12 @@ def test_a_failure_half_way_leaves_no_half_built_sea(scene, monkeypatch):
     monkeypatch.setattr(sea_object, "apply_params", broken)
     before = counts()
     with pytest.raises(RuntimeError, match="disk on fire"):
-        sea_object.create_sea(scene.collection, SeaParams(resolution=8))
+        sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=8))
     assert counts() == before
 
 
 def test_add_sea_operator_creates_a_shaded_sea(scene):
-    assert bpy.ops.seawater.add_sea(resolution=32, waves=4) == {"FINISHED"}
+    assert bpy.ops.seawater.add_sea(extent="PATCH", resolution=32, waves=4) == {"FINISHED"}
     obj = bpy.context.active_object
     assert sea_object.is_sea(obj) and obj.seawater.resolution == 32
     assert obj.active_material is not None and obj.active_material.node_tree.nodes.get("SeaWater Surface")
@@ -256,7 +266,7 @@ def test_fast_playback_foam_matches_the_nodes_and_is_skipped_when_not_shown(scen
     from seawater_addon.blender.look import shading
     from seawater_addon.blender.sea import fast_playback
 
-    params = SeaParams(waves=24, resolution=64, size=60.0, choppiness=2.5, wind_speed=14.0, seed=3)
+    params = SeaParams(extent="PATCH", waves=24, resolution=64, size=60.0, choppiness=2.5, wind_speed=14.0, seed=3)
     obj = sea_object.create_sea(scene.collection, params, material=shading.sea_material(params))
     scene.frame_set(12)
     nodes_foam = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM).copy()

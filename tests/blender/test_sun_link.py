@@ -40,7 +40,7 @@ def angle_deg(a, b):
 
 
 def add_sea():
-    assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+    assert bpy.ops.seawater.add_sea(extent="PATCH", resolution=16, waves=4) == {"FINISHED"}
     return bpy.context.active_object
 
 

@@ -68,7 +68,10 @@ def edit_without_updates():
 
 
 STEPS = [  # (label, action): what an artist does from the panel, in order
-    ("seawater.add_sea", lambda: bpy.ops.seawater.add_sea("EXEC_DEFAULT", True, resolution=16, waves=4)),
+    (
+        "seawater.add_sea",
+        lambda: bpy.ops.seawater.add_sea("EXEC_DEFAULT", True, extent="PATCH", resolution=16, waves=4),
+    ),
     ("edit wind speed", set_wind),
     ("seawater.update_sea", lambda: bpy.ops.seawater.update_sea("EXEC_DEFAULT", True)),
     (

@@ -7,7 +7,7 @@ import pytest
 from seawater_addon.core.params import ParameterError, SeaParams
 from seawater_addon.core.presets import LAYOUT, PRESETS, preset_sea
 
-ARTIST = asdict(SeaParams(size=640.0, resolution=300, seed=11, wind_direction=35.0, loop_period=30.0))
+ARTIST = asdict(SeaParams(extent="PATCH", size=640.0, resolution=300, seed=11, wind_direction=35.0, loop_period=30.0))
 
 
 def apply(*names, start=ARTIST):

@@ -86,12 +86,12 @@ def test_wave_set_carries_the_spectrum_energy(spectrum):
 
 
 def test_waves_shorter_than_the_grid_can_hold_are_left_out():
-    coarse = SeaParams(size=1000.0, resolution=101, min_wavelength=1.0, max_wavelength=200.0, waves=32)
+    coarse = SeaParams(extent="PATCH", size=1000.0, resolution=101, min_wavelength=1.0, max_wavelength=200.0, waves=32)
     assert coarse.nyquist_wavelength == pytest.approx(20.0)
     ws = W.make_waves(coarse)
     assert np.min(2 * np.pi / ws.k) >= 20.0 * 0.999  # no aliasing wave in the geometry
     with pytest.raises(ParameterError, match="resolution: 11 vertices over 1000 m hold no wave shorter than 200 m"):
-        SeaParams(size=1000.0, resolution=11, max_wavelength=150.0)
+        SeaParams(extent="PATCH", size=1000.0, resolution=11, max_wavelength=150.0)
 
 
 def test_jonswap_peak_is_sharper_than_pierson_moskowitz():
@@ -223,17 +223,19 @@ def test_a_grid_that_does_not_fit_is_refused_before_allocation():
 
 def test_geometry_and_detail_map_meet_without_a_gap():
     # The detail normal map starts at the geometry's shortest wave, whichever limit sets it.
-    fine = SeaParams(size=100.0, resolution=1001, min_wavelength=3.0, max_wavelength=80.0, waves=32)
+    fine = SeaParams(extent="PATCH", size=100.0, resolution=1001, min_wavelength=3.0, max_wavelength=80.0, waves=32)
     assert fine.nyquist_wavelength == pytest.approx(0.2)
     assert fine.shortest_geometry_wavelength == 3.0
     ws = W.make_waves(fine)
     assert np.min(2 * np.pi / ws.k) >= 3.0 * 0.999
-    coarse = SeaParams(size=1000.0, resolution=101, min_wavelength=1.0, max_wavelength=200.0)
+    coarse = SeaParams(extent="PATCH", size=1000.0, resolution=101, min_wavelength=1.0, max_wavelength=200.0)
     assert coarse.shortest_geometry_wavelength == pytest.approx(20.0)
 
 
 def _breaking_sea(**kw):
-    p = SeaParams(size=60.0, resolution=48, waves=16, wind_speed=14.0, choppiness=2.5, foam_threshold=0.6, **kw)
+    p = SeaParams(
+        extent="PATCH", size=60.0, resolution=48, waves=16, wind_speed=14.0, choppiness=2.5, foam_threshold=0.6, **kw
+    )
     return p, W.as_stored(W.make_waves(p)), W.grid_coordinates(p.size, p.resolution)
 
 

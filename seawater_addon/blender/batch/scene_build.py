@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import math
+import sys
 from typing import Any, cast
 
 import bpy
@@ -13,7 +14,7 @@ from ...core.scene_file import SceneSpec
 from .. import compat
 from ..look import shading, sphere
 from ..look.node_build import new_node
-from ..sea import caustics_floor, sea_object
+from ..sea import camera_follow, caustics_floor, sea_object
 from . import render_setup
 
 
@@ -69,6 +70,14 @@ def _fill(scene, spec: SceneSpec):
     if spec.sea_enabled:
         mat = shading.sea_material(spec.sea, spec.shading, name=spec.name + " Sea", scene=scene)
         sea = sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)
+        camera_follow.update_inputs(sea, scene)
+        short = camera_follow.clip_shortfall(sea, scene)
+        if short is not None:
+            print(
+                f"seawater: {spec.name}: camera clip_end {short[0]:g} m cuts the horizon sea, "
+                f"whose horizon is {short[1]:.0f} m away",
+                file=sys.stderr,
+            )
     scene.seawater.sun = sun  # the artist's link: it wires the sea's highlight (sun_link)
     if spec.floor["enabled"]:
         floor = _floor(scene, spec)

@@ -225,12 +225,34 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     foam.attribute_name = node_groups.sea.ATTR_FOAM
     foam.location = (-200, -300)
     _link(nt, _foam_texture(nt, foam.outputs["Fac"]), group.inputs["Foam Amount"])
+    # A horizon sea's far geometry leaves its short waves' slopes to the highlight's roughness.
+    lost = new_node(nt, "ShaderNodeAttribute")
+    lost.attribute_name = node_groups.sea.ATTR_LOST_SLOPE
+    lost.location = (-200, -450)
+    _link(nt, lost.outputs["Fac"], group.inputs["Slope Variance"])
 
     # Detail normals: layers of the tileable map (core.detail_layers), averaged before decoding;
     # their tiling and scroll follow the sea's settings (derive_material).
     uv = new_node(nt, "ShaderNodeUVMap")
     uv.uv_map = node_groups.sea.UV_MAP
-    uv.location = (-900, 200)
+    uv.location = (-1100, 200)
+    # Where a horizon sea's pixels are wider than the map's waves the map is faded out, and its UVs
+    # held still: filtering a map minified that far cost llvmpipe ~100x per pixel (measured: a
+    # 640x360 EEVEE frame > 10 min instead of 8 s), to draw what the roughness already carries.
+    detail_lost = new_node(nt, "ShaderNodeAttribute")
+    detail_lost.attribute_name = node_groups.sea.ATTR_DETAIL_LOST
+    detail_lost.location = (-1100, 0)
+    _link(nt, detail_lost.outputs["Fac"], group.inputs["Detail Lost"])
+    keep = new_node(nt, "ShaderNodeMath")
+    keep.operation = "SUBTRACT"
+    keep.inputs[0].default_value = 1.0
+    keep.location = (-950, 0)
+    _link(nt, detail_lost.outputs["Fac"], keep.inputs[1])
+    held = new_node(nt, "ShaderNodeVectorMath")
+    held.operation = "SCALE"
+    held.location = (-900, 100)
+    _link(nt, uv.outputs["UV"], held.inputs[0])
+    _link(nt, keep.outputs["Value"], input_socket(held, "Scale"))
     mat[DETAIL_TILE], mat[DETAIL_SIZE] = float(shading["detail_tile"]), int(shading["detail_size"])
     mix = new_node(nt, "ShaderNodeMix")
     mix.data_type = "RGBA"
@@ -240,7 +262,7 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
         mapping = new_node(nt, "ShaderNodeMapping")
         mapping.name = f"Detail Layer {i}"
         mapping.location = (-700, 300 - 300 * i)
-        _link(nt, uv.outputs["UV"], mapping.inputs["Vector"])
+        _link(nt, held.outputs["Vector"], mapping.inputs["Vector"])
         tex = new_node(nt, "ShaderNodeTexImage")
         tex.name = f"Detail Texture {i}"
         tex.interpolation = "Linear"

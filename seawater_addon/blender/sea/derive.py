@@ -14,7 +14,7 @@ from bpy.app.handlers import persistent
 
 from ...core.params import ParameterError
 from ..look import shading
-from . import fast_playback, migrate, sea_object, sun_link
+from . import camera_follow, fast_playback, migrate, sea_object, sun_link
 
 
 def _scene_of(obj):
@@ -30,6 +30,7 @@ def update_sea(obj, scene=None) -> bool:
     try:
         params = sea_object.params_of(obj)
         sea_object.apply_params(obj, params)
+        camera_follow.update_inputs(obj, scene)
         # A linked duplicate shares the wave table, so it is the same sea: it gets the settings too.
         for linked in sea_object.linked_seas(obj):
             sea_object.set_params(linked, params)
@@ -53,7 +54,10 @@ def on_load(_filepath=None):
     # A load handler must not raise (Blender would print a traceback and go on half-done):
     # the failure is reported on stderr, the file stays as it was saved.
     try:
+        patches = migrate.seas_before_extent()
         if migrate.migrate():
+            for obj in patches:
+                sea_object.set_extent(obj, "PATCH")
             for obj in bpy.data.objects:
                 if sea_object.is_sea(obj):
                     update_sea(obj)
@@ -104,6 +108,7 @@ def on_depsgraph_update(scene, depsgraph=None):
     # A handler must not raise: a failure is reported on stderr.
     try:
         sun_link.check(scene)
+        camera_follow.follow(scene, depsgraph)
         objects = _objects_to_check(scene, depsgraph)
         for check in (fast_playback.sync, _follow_frame_rate, _follow_material_slots):
             check(scene, objects)

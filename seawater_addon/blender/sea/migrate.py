@@ -54,3 +54,19 @@ def merge_duplicates():
                 removed.append(dup.name)
                 bpy.data.node_groups.remove(dup)
     return removed
+
+
+def seas_before_extent():
+    """Seas of a file saved before seas had an extent (sea group version < 4): they were patches,
+    and stay patches (their settings read the new default, a horizon sea, otherwise)."""
+    key = node_groups.groups.VERSION_KEY
+    tree = node_groups.groups.local_tree(node_groups.sea.NAME)
+    if tree is None or tree.get(key, 0) >= 4:
+        return []
+    return [
+        o
+        for o in bpy.data.objects
+        if o.type == "MESH"
+        and o.seawater.is_sea  # pyright: ignore[reportAttributeAccessIssue]  registered by props
+        and any(getattr(m, "node_group", None) == tree for m in o.modifiers)
+    ]

@@ -33,6 +33,8 @@ _INPUTS = {
     "Foam Softness": "foam_softness",
     "Foam Fade": "foam_fade",
     "Foam History": "foam_history",
+    "Detail": "detail",
+    "Min Wavelength": "min_wavelength",
 }
 
 
@@ -94,6 +96,18 @@ def set_modifier_inputs(obj, params: SeaParams):
     tree = mod.node_group
     for socket, field in _INPUTS.items():
         compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, socket), getattr(params, field))
+    extent = node_groups.sea.EXTENTS.index(params.extent)
+    compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, "Extent"), extent)
+    obj.update_tag()
+
+
+def set_camera_inputs(obj, camera, pixel_angle):
+    """The camera a horizon sea follows (None: the scene's active camera) and its pixel angle."""
+    mod = sea_modifier(obj)
+    ident = node_groups.groups.socket_identifier
+    compat.set_modifier_input(mod, ident(mod.node_group, "Camera"), camera)
+    compat.set_modifier_input(mod, ident(mod.node_group, "Use Scene Camera"), camera is None)
+    compat.set_modifier_input(mod, ident(mod.node_group, "Pixel Angle"), float(pixel_angle))
     obj.update_tag()
 
 
@@ -111,6 +125,16 @@ def set_params(obj, params: SeaParams):
     try:
         for spec in SEA_SPECS:
             setattr(s, spec.name, getattr(params, spec.name))
+    finally:
+        s.suspend_updates = False
+
+
+def set_extent(obj, extent):
+    """Change only the extent setting, without an update (a migration re-derives afterwards)."""
+    s = obj.seawater
+    s.suspend_updates = True
+    try:
+        s.extent = extent
     finally:
         s.suspend_updates = False
 

@@ -6,7 +6,7 @@ import bpy
 from ...core.params import SEA, ParameterError, SeaParams
 from ..batch import render_setup
 from ..look import shading
-from ..sea import derive, sea_object, sun_link
+from ..sea import camera_follow, derive, sea_object, sun_link
 from .props import blender_property
 
 
@@ -17,6 +17,8 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
     bl_label = "Add Sea"
     bl_options = {"REGISTER", "UNDO"}
 
+    extent: blender_property(SEA["extent"])
+    detail: blender_property(SEA["detail"])
     size: blender_property(SEA["size"])
     resolution: blender_property(SEA["resolution"])
     waves: blender_property(SEA["waves"])
@@ -38,6 +40,8 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
         scene = context.scene
         try:
             params = SeaParams(
+                extent=self.extent,
+                detail=self.detail,
                 size=self.size,
                 resolution=self.resolution,
                 waves=self.waves,
@@ -47,11 +51,15 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
             )
             material = shading.sea_material(params, scene=scene)
             obj = sea_object.create_sea(context.collection, params, material=material)
+            camera_follow.update_inputs(obj, scene)
         except ParameterError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
         obj.location = scene.cursor.location
         notes = []
+        clip = camera_follow.fit_default_clip(obj, scene)
+        if clip is not None:
+            notes.append(f"set the camera's clip end to {clip:g} m so the sea reaches the horizon")
         sun = sun_link.pick_sun(scene, context.active_object)
         if sun is None:
             sun = sun_link.add_sun(context.collection)
@@ -87,4 +95,21 @@ class SEAWATER_OT_update_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
         return {"FINISHED"}
 
 
-classes = (SEAWATER_OT_add_sea, SEAWATER_OT_update_sea)
+class SEAWATER_OT_fit_clip(sea_object.ActiveSeaPoll, bpy.types.Operator):
+    """Move the camera's clip end out to the horizon so the sea reaches it"""
+
+    bl_idname = "seawater.fit_clip"
+    bl_label = "Fit Clip End to the Horizon"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        obj = context.active_object
+        clip = camera_follow.fit_clip(obj, context.scene)
+        if clip is None:
+            self.report({"INFO"}, "The camera's clip end already shows the sea to the horizon")
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"Set the camera's clip end to {clip:g} m")
+        return {"FINISHED"}
+
+
+classes = (SEAWATER_OT_add_sea, SEAWATER_OT_update_sea, SEAWATER_OT_fit_clip)

@@ -7,7 +7,7 @@ import bpy
 
 from ...core.params import SEA_SPECS
 from ..look import shading
-from ..sea import sea_bake, sea_object, sun_link
+from ..sea import camera_follow, sea_bake, sea_object, sun_link
 
 
 class _SeaWaterPanel:
@@ -48,6 +48,18 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
         layout.prop(s, "playback")
         for spec in SEA_SPECS:
             layout.prop(s, spec.name)
+            if spec.name == "extent" and s.extent == "HORIZON":
+                layout.prop(s, "camera")
+                short = camera_follow.clip_shortfall(context.active_object, context.scene)
+                if short is not None:
+                    layout.label(
+                        text=f"Clip end {short[0]:g} m cuts the sea; its horizon is {short[1]:.0f} m away", icon="ERROR"
+                    )
+                    layout.operator("seawater.fit_clip", icon="VIEW_CAMERA")
+                if s.playback == "NUMPY":
+                    layout.label(
+                        text="Fast playback previews a patch of Size; renders show the horizon sea", icon="INFO"
+                    )
         layout.operator("seawater.update_sea", icon="FILE_REFRESH")
         obj = context.active_object
         row = layout.row(align=True)

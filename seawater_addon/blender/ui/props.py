@@ -63,6 +63,10 @@ def _playback_changed(self, context):
         sea_object.record_failure(obj, fast_playback.disable, obj)
 
 
+def _is_camera(_self, obj):
+    return isinstance(obj, bpy.types.Object) and obj.type == "CAMERA"
+
+
 def _annotations(specs, update=None):
     return {s.name: blender_property(s, update) for s in specs}
 
@@ -81,6 +85,14 @@ SEAWATER_PG_sea = type(
             "preview_of": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
             # A caustics floor: the sea whose waves focus the light on it.
             "caustics_of": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
+            # A horizon sea's camera; empty: the scene's active camera (markers may switch it).
+            "camera": bpy.props.PointerProperty(
+                name="Camera",
+                description="The camera a horizon sea follows (empty: the scene's active camera)",
+                type=bpy.types.Object,
+                poll=_is_camera,
+                update=_sea_changed,
+            ),
             "playback": bpy.props.EnumProperty(
                 name="Playback",
                 description="How the viewport plays the sea (renders always use Geometry Nodes)",

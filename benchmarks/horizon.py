@@ -1,0 +1,139 @@
+"""The horizon sea per frame: vertices and Geometry Nodes milliseconds for a 1920x1080 camera
+at 2 m and at 300 m, next to a patch with the same spacing near the camera over the same
+visible distance, and Blender's Ocean modifier, measured in the same run.
+
+    .venv/bin/python -m benchmarks.horizon [--quick]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import bpy
+
+from seawater_addon.blender.batch import session
+from seawater_addon.blender.sea import camera_follow, sea_object
+from seawater_addon.core import lod
+from seawater_addon.core.params import SeaParams
+
+from .common import machine, median_ms, write_json
+from .sea_eval import ocean
+
+HEIGHTS = (2.0, 300.0)
+PATCH_PROBE = 1025  # a patch this size is timed; the matching patch's time scales from it per vertex
+
+
+def _clear():
+    for o in list(bpy.data.objects):
+        if o.type != "CAMERA":
+            bpy.data.objects.remove(o)
+
+
+def _camera(scene, z):
+    data = bpy.data.cameras.new("Bench Camera")
+    cam = bpy.data.objects.new("Bench Camera", data)
+    scene.collection.objects.link(cam)
+    scene.camera = cam
+    cam.location = (1234.5, -321.0, z)
+    cam.rotation_euler = (math.radians(80.0 if z < 10 else 70.0), 0.0, 0.3)
+    data.clip_end = lod.clip_end_needed(z)
+    scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = 1920, 1080, 100
+    return cam
+
+
+def _eval_ms(obj, repeats=5):
+    dg = bpy.context.evaluated_depsgraph_get()
+
+    def once():
+        obj.update_tag()
+        dg.update()
+
+    once()
+    return median_ms(once, repeats=repeats)
+
+
+def _vertices(obj):
+    return len(obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)
+
+
+def run(quick=False):
+    session.start()
+    scene = bpy.context.scene
+    _clear()
+    rows = []
+    probe = sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=PATCH_PROBE, waves=16))
+    probe_ms = _eval_ms(probe)
+    probe_n = _vertices(probe)
+    ocean_ms, ocean_n = ocean(scene, 32)  # (32^2 + 1)^2 = 1.05M vertices
+    for z in HEIGHTS:
+        _clear()
+        cam = _camera(scene, z)
+        sea = sea_object.create_sea(scene.collection, SeaParams(waves=16))
+        camera_follow.update_inputs(sea, scene)
+        ms = _eval_ms(sea, repeats=3 if quick else 5)
+        n = _vertices(sea)
+        layout = lod.layout(z, sea.seawater.detail, camera_follow.pixel_angle(scene, cam), sea.seawater.min_wavelength)
+        # A patch with level 0's spacing out to the horizon in every direction.
+        side = 2.0 * lod.horizon_distance(z)
+        patch_n = (side / layout.s0 + 1.0) ** 2
+        patch_ms = probe_ms * patch_n / probe_n
+        row = {
+            "height": z,
+            "vertices": n,
+            "ms": ms,
+            "levels": layout.levels,
+            "ring": layout.n,
+            "s0": layout.s0,
+            "patch_vertices": patch_n,
+            "patch_ms_estimated": patch_ms,
+            "vertex_ratio": patch_n / n,
+            "time_ratio": patch_ms / ms,
+            "ocean_ms_per_mvertex": ocean_ms / ocean_n * 1e6,
+            "ms_per_mvertex": ms / n * 1e6,
+            "patch_ms_per_mvertex": probe_ms / probe_n * 1e6,
+        }
+        rows.append(row)
+        print(
+            f"camera at {z:5.0f} m: {n:7d} vertices in {layout.levels} levels of n={layout.n}, {ms:6.1f} ms | "
+            f"a patch of spacing {layout.s0:.2f} m to the horizon: {patch_n:.3g} vertices, ~{patch_ms:.3g} ms "
+            f"({patch_n / n:.0f}x the vertices) | per million vertices: horizon {row['ms_per_mvertex']:.0f} ms, "
+            f"patch {row['patch_ms_per_mvertex']:.0f} ms, Ocean modifier {row['ocean_ms_per_mvertex']:.0f} ms"
+        )
+    _clear()
+    return rows
+
+
+def markdown(rows):
+    out = [
+        "## The horizon sea (1920x1080, 16 waves, default detail)",
+        "",
+        "Geometry Nodes evaluation per frame. *Patch* is a square with level 0's spacing out to the horizon "
+        "in every direction, the patch that would show the same; its time is the measured time per vertex of a "
+        f"{PATCH_PROBE}^2 patch times its vertices (it would not fit in memory).",
+        "",
+        "| camera height | vertices | levels x ring | ms | patch vertices | patch ms (estimated) | vertices saved "
+        "| ms per M vertices: horizon / patch / Ocean modifier |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        out.append(
+            f"| {r['height']:g} m | {r['vertices']} | {r['levels']} x {r['ring']} | {r['ms']:.1f} | "
+            f"{r['patch_vertices']:.3g} | {r['patch_ms_estimated']:.3g} | {r['vertex_ratio']:.0f}x | "
+            f"{r['ms_per_mvertex']:.0f} / {r['patch_ms_per_mvertex']:.0f} / {r['ocean_ms_per_mvertex']:.0f} |"
+        )
+    return "\n".join(out) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default="out/bench")
+    a = ap.parse_args()
+    rows = run(a.quick)
+    write_json(Path(a.out) / "horizon.json", {"machine": machine(), "rows": rows})
+
+
+if __name__ == "__main__":
+    main()

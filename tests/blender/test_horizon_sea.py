@@ -1,0 +1,173 @@
+"""The horizon sea (extent HORIZON): levels around the camera, welded, reaching the horizon."""
+
+import math
+
+import bpy
+import numpy as np
+import pytest
+from mathutils import Euler, Vector
+
+from seawater_addon.blender.sea import camera_follow, derive, sea_object
+from seawater_addon.core import lod
+from seawater_addon.core.params import SeaParams
+
+
+@pytest.fixture
+def camera(scene):
+    data = bpy.data.cameras.new("Horizon Camera")
+    cam = bpy.data.objects.new("Horizon Camera", data)
+    scene.collection.objects.link(cam)
+    old = scene.camera
+    scene.camera = cam
+    yield cam
+    scene.camera = old
+
+
+def horizon_sea(scene, **kw):
+    obj = sea_object.create_sea(scene.collection, SeaParams(**{"waves": 8, "detail": 120.0, **kw}))
+    camera_follow.update_inputs(obj, scene)
+    return obj
+
+
+def evaluated_mesh(obj):
+    dg = bpy.context.evaluated_depsgraph_get()
+    dg.update()
+    ev = obj.evaluated_get(dg)
+    me = ev.to_mesh()
+    try:
+        co = np.empty(len(me.vertices) * 3, np.float32)
+        me.vertices.foreach_get("co", co)
+        edges = np.empty(len(me.edges) * 2, np.int32)
+        me.edges.foreach_get("vertices", edges)
+        loop_edges = np.empty(len(me.loops), np.int32)
+        me.loops.foreach_get("edge_index", loop_edges)
+        faces_per_edge = np.bincount(loop_edges, minlength=len(me.edges))
+        return co.reshape(-1, 3), edges.reshape(-1, 2), faces_per_edge
+    finally:
+        ev.to_mesh_clear()
+
+
+CAMERAS = [  # location, rotation (degrees), lens
+    ((0.0, 0.0, 1.5), (90.0, 0.0, 30.0), 10.0),
+    ((3600.0, 0.0, 30.0), (85.0, 0.0, 0.0), 50.0),
+    ((91_234.5, -70_321.25, 1000.0), (80.0, 20.0, 200.0), 200.0),
+    ((-55_000.0, 12_345.0, 300.0), (70.0, 0.0, -120.0), 35.0),
+]
+
+
+@pytest.mark.parametrize("where", CAMERAS[1:])
+def test_levels_are_welded_with_no_crack(scene, camera, where):
+    """Every edge with one face lies on the sea's outer rim: no crack or T-junction between levels
+    (an unwelded seam would leave one-face edges inside), and no edge has three faces."""
+    camera.location, rot, camera.data.lens = where
+    camera.rotation_euler = Euler([math.radians(a) for a in rot])
+    sea = horizon_sea(scene)
+    co, edges, faces = evaluated_mesh(sea)
+    assert faces.max() <= 2
+    rim = edges[faces == 1]
+    mid = co[rim].mean(axis=1)[:, :2] - np.array(camera.location[:2])
+    cheb = np.abs(mid).max(axis=1)
+    layout = lod.layout(camera.location.z, 120.0, camera_follow.pixel_angle(scene, camera), 1.0)
+    reach = layout.reach
+    assert cheb.min() > 0.95 * reach, f"one-face edges inside the sea, {cheb.min():.1f} m from the camera"
+    assert len(co) <= 400_000
+
+
+def test_a_world_point_keeps_its_height_while_the_camera_moves(scene, camera):
+    camera.location = (10.0, 20.0, 30.0)
+    sea = horizon_sea(scene)
+    before, _, _ = evaluated_mesh(sea)
+    camera.location = (10.37, 20.21, 30.0)
+    after, _, _ = evaluated_mesh(sea)
+    key = lambda co: {(round(float(x), 3), round(float(y), 3)): float(z) for x, y, z in co}  # noqa: E731
+    a, b = key(before), key(after)
+    near = [p for p in a if math.hypot(p[0] - 10.0, p[1] - 20.0) < 2000.0]
+    common = [p for p in near if p in b]
+    assert len(common) > 0.5 * len(near)  # all but the morphing rims and the edge the snap moved
+    dz = np.array([b[p] - a[p] for p in common])
+    # The curve of the earth moves with the camera (0.4 m at 2 km: 1e-4 m); the fade of waves
+    # shorter than the local spacing changes smoothly. No vertex jumps.
+    assert np.abs(dz).max() < 5e-3
+
+
+@pytest.mark.parametrize("where", CAMERAS)
+def test_every_pixel_below_the_horizon_is_sea(scene, camera, where):
+    """Film transparent, Cycles, one sample: a pixel whose view ray dips below the horizon (the
+    spherical earth's, plus two pixels) is opaque."""
+    camera.location, rot, camera.data.lens = where
+    camera.rotation_euler = Euler([math.radians(a) for a in rot])
+    camera.data.clip_end = lod.clip_end_needed(camera.location.z)
+    sea = horizon_sea(scene)
+    r = scene.render
+    w, h = 48, 27
+    old = (r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage, r.film_transparent, r.filepath)
+    r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage = "CYCLES", w, h, 100
+    r.film_transparent = True
+    scene.cycles.samples = 1
+    derive.update_sea(sea, scene)  # the pixel angle of this resolution
+    try:
+        bpy.ops.render.render()
+        img = bpy.data.images["Render Result"]
+        path = bpy.app.tempdir + "horizon.exr"
+        r.image_settings.file_format = "OPEN_EXR"
+        img.save_render(path)
+        saved = bpy.data.images.load(path)
+        px = np.array(saved.pixels[:], np.float32).reshape(h, w, 4)
+        bpy.data.images.remove(saved)
+    finally:
+        r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage, r.film_transparent, r.filepath = old
+        r.image_settings.file_format = "PNG"
+    # The view ray of each pixel centre, in world space.
+    frame = [Vector(v) for v in camera.data.view_frame(scene=scene)]  # top-right, bottom-right, bottom-left, top-left
+    tr, br, bl, tl = frame
+    rot = camera.matrix_world.to_3x3()
+    margin = 2.0 * lod.pixel_angle(camera.data.angle, w, h)
+    dip = lod.horizon_dip(camera.location.z)
+    missing = 0
+    below = 0
+    for j in range(h):  # image rows from the bottom
+        for i in range(w):
+            u, v = (i + 0.5) / w, (j + 0.5) / h
+            d = rot @ ((bl * (1 - u) + br * u) * (1 - v) + (tl * (1 - u) + tr * u) * v)
+            depression = -math.asin(d.normalized().z)
+            if depression > dip + margin:
+                below += 1
+                missing += px[j, i, 3] < 0.99
+    assert below > 0
+    assert missing == 0, f"{missing} of {below} pixels below the horizon show no sea"
+
+
+def test_add_sea_fits_blender_s_default_clip_end_and_says_so(scene, camera):
+    camera.location = (0.0, 0.0, 2.0)
+    camera.data.clip_end = 100.0
+    result = bpy.ops.seawater.add_sea()
+    assert result == {"FINISHED"}
+    assert camera.data.clip_end == lod.clip_end_needed(2.0)
+    sea = bpy.context.active_object
+    assert sea.seawater.extent == "HORIZON"
+    assert camera_follow.clip_shortfall(sea, scene) is None
+
+
+def test_the_panel_s_fix_moves_an_artist_s_clip_end(scene, camera):
+    camera.location = (0.0, 0.0, 30.0)
+    camera.data.clip_end = 800.0  # the artist's own: add_sea leaves it
+    assert bpy.ops.seawater.add_sea() == {"FINISHED"}
+    sea = bpy.context.active_object
+    assert camera.data.clip_end == 800.0
+    clip, horizon = camera_follow.clip_shortfall(sea, scene)
+    assert clip == 800.0 and horizon == pytest.approx(lod.horizon_distance(30.0))
+    assert bpy.ops.seawater.fit_clip() == {"FINISHED"}
+    assert camera.data.clip_end >= lod.horizon_distance(30.0)
+    assert camera_follow.clip_shortfall(sea, scene) is None
+
+
+def test_the_pixel_angle_follows_the_lens(scene, camera):
+    camera.data.lens = 50.0
+    sea = horizon_sea(scene)
+    mod = sea_object.sea_modifier(sea)
+    ident = sea_object.node_groups.groups.socket_identifier(mod.node_group, "Pixel Angle")
+    first = sea_object.compat.modifier_input(mod, ident)
+    camera.data.lens = 100.0
+    bpy.context.evaluated_depsgraph_get().update()  # the depsgraph handler sees the camera edit
+    derive.on_depsgraph_update(scene, None)
+    assert sea_object.compat.modifier_input(mod, ident) == pytest.approx(first / 2, rel=0.01)

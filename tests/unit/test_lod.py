@@ -1,0 +1,99 @@
+"""The horizon sea's layout (node_groups.lod through core.lod), against hand-derived values and
+the navigators' rules for the geometric horizon."""
+
+import math
+
+import numpy as np
+import pytest
+
+from seawater_addon.core import lod
+from seawater_addon.node_library import node_groups
+
+L = node_groups.lod
+
+
+@pytest.mark.parametrize("h", [2.0, 30.0, 300.0, 1000.0])
+def test_horizon_distance_follows_the_navigators_rule(h):
+    # Geometric horizon (no refraction): d = 3.57 km sqrt(h / 1 m) (Bowditch, American Practical
+    # Navigator, table 12, geometric column), and its dip 1.93' sqrt(h / 1 m).
+    assert lod.horizon_distance(h) == pytest.approx(3570.0 * math.sqrt(h), rel=5e-3)
+    assert math.degrees(lod.horizon_dip(h)) * 60.0 == pytest.approx(1.93 * math.sqrt(h), rel=5e-3)
+
+
+def test_a_camera_nearer_the_water_than_the_minimum_counts_as_that_high():
+    assert lod.horizon_distance(0.1) == lod.horizon_distance(L.MIN_HEIGHT)
+    assert lod.horizon_distance(-2.0) == lod.horizon_distance(2.0)  # under water: its depth
+
+
+def test_pixel_angle_of_a_50_mm_lens():
+    fov = 2.0 * math.atan(18.0 / 50.0)  # 36 mm sensor
+    assert lod.pixel_angle(fov, 1920, 1080) == pytest.approx(0.72 / 1920.0)
+    assert lod.pixel_angle(fov, 1080, 1920) == pytest.approx(0.72 / 1920.0)  # the larger side
+    assert lod.pixel_angle(fov, 1920, 1080, 50.0) == pytest.approx(0.72 / 960.0)
+    with pytest.raises(ValueError, match="pixel_angle"):
+        lod.pixel_angle(fov, 0, 0)
+
+
+def test_layout_by_hand():
+    # detail 40 px at 3.75e-4 rad/px: n = 2 / 0.015 = 133.3 -> 134 (even); from 2 m up the
+    # finest spacing is the shortest wave's quarter (0.25 m), not 40 px (0.03 m).
+    a = 3.75e-4
+    layout = lod.layout(2.0, 40.0, a, 1.0)
+    assert layout.n == 134
+    assert layout.s0 == pytest.approx(0.25)
+    # From 300 m up: 40 px x 3.75e-4 x 300 m = 4.5 m.
+    assert lod.layout(300.0, 40.0, a, 1.0).s0 == pytest.approx(4.5)
+    # The levels reach 1.1 horizon distances, and one level fewer would not.
+    for h in (2.0, 300.0, 1000.0):
+        lay = lod.layout(h, 40.0, a, 1.0)
+        need = 1.1 * lod.horizon_distance(h)
+        assert lay.reach >= need
+        assert (lay.n - 1) * lay.spacing(lay.levels - 2) < need
+
+
+def test_ring_cells_are_even_and_bounded():
+    for detail in (2.0, 10.0, 40.0, 77.0, 512.0):
+        n = int(L.ring_cells(np.float64(detail), np.float64(3.75e-4)))
+        assert n % 2 == 0 and L.RING_MIN <= n <= L.RING_MAX
+
+
+def test_morph_runs_over_the_outer_quarter_and_ends_on_the_outer_edge():
+    n, s = 64.0, 2.0
+    assert L.morph(np.float64(0.75 * (n - 1) * s), s, n) == 0.0
+    assert L.morph(np.float64((n - 1) * s), s, n) == 1.0
+    # A level's hole edge is at most (n/2 + 1/2) s from the camera: unmorphed there.
+    assert L.morph(np.float64((n / 2 + 0.5) * s), s, n) == 0.0
+    d = np.linspace(0.0, 2 * n * s, 1001)
+    assert np.all(np.diff(L.morph(d, s, n)) >= 0)
+
+
+def test_local_spacing_meets_the_levels():
+    n, s0 = 64.0, 0.5
+    for level in range(1, 6):
+        s = s0 * 2**level
+        assert L.local_spacing(np.float64(n / 2 * s), s0, n) == pytest.approx(s)  # inner edge
+        assert L.local_spacing(np.float64(n * s), s0, n) == pytest.approx(2 * s)  # outer edge, morphed
+
+
+def test_wave_fade_and_the_slope_it_hands_on():
+    h = 1.0
+    assert L.wave_fade(np.float64(4.0), h) == 1.0
+    assert L.wave_fade(np.float64(2.0), h) == 0.0
+    assert L.wave_fade(np.float64(3.0), h) == pytest.approx(0.5)
+    # A wave A cos(k x) has mean-square slope A^2 k^2 / 2; faded to w it keeps w^2 of it.
+    amp, k = 0.3, 2.0 * math.pi / 10.0
+    for w in (0.0, 0.5, 1.0):
+        assert L.lost_slope(amp, k, 0.0, w) == pytest.approx((1 - w * w) * amp**2 * k**2 / 2)
+
+
+def test_curvature_drop_by_hand():
+    # 10 km from the camera the sea lies 10^8 / (2 x 6.371e6) = 7.85 m below the tangent plane.
+    assert L.curvature_drop(1e8) == pytest.approx(7.848, rel=1e-3)
+
+
+def test_clip_end_needed_is_round_and_past_the_horizon():
+    for h in (1.5, 2.0, 30.0, 300.0, 1000.0):
+        need = lod.clip_end_needed(h)
+        assert need >= lod.horizon_distance(h)
+        assert need <= 2.1 * lod.horizon_distance(h)
+    assert lod.clip_end_needed(2.0) == 6000.0  # 5.05 km x 1.05 = 5.3 km -> 6 km
