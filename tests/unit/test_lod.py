@@ -35,11 +35,13 @@ def test_pixel_angle_of_a_50_mm_lens():
 
 
 def test_layout_by_hand():
-    # detail 40 px at 3.75e-4 rad/px: n = 2 / 0.015 = 133.3 -> 134 (even); from 2 m up the
-    # finest spacing is the shortest wave's quarter (0.25 m), not 40 px (0.03 m).
+    # detail 80 px at 3.75e-4 rad/px: n = 2 / 0.03 = 66.7 -> 66 (even); 40 px would ask for 134,
+    # capped at RING_MAX. From 2 m up the finest spacing is the shortest wave's quarter (0.25 m),
+    # not 40 px (0.03 m).
     a = 3.75e-4
+    assert lod.layout(2.0, 80.0, a, 1.0).n == 66
     layout = lod.layout(2.0, 40.0, a, 1.0)
-    assert layout.n == 134
+    assert layout.n == L.RING_MAX
     assert layout.s0 == pytest.approx(0.25)
     # From 300 m up: 40 px x 3.75e-4 x 300 m = 4.5 m.
     assert lod.layout(300.0, 40.0, a, 1.0).s0 == pytest.approx(4.5)
