@@ -6,7 +6,7 @@ snapped to the lattice 2 s_L, with the square of level L - 1 cut out of it. Its 
 the world lattice s_L, so a world point keeps its vertex while the camera moves (no swimming).
 Towards its outer edge a level morphs into the next one (CDLOD, Strugar 2009): odd lattice
 vertices slide onto their even neighbour, so the outermost vertices of level L lie exactly on
-level L + 1's and the seam is welded, with no T-junction left. Waves shorter than a few local
+level L + 1's: the seam is watertight with no T-junction left. Waves shorter than a few local
 spacings fade out of the geometry; their slope variance goes to the shader's roughness
 (Bruneton, Neyret and Holzschuch 2010). The levels reach the horizon of a sea that curves
 with the earth, so every view ray below the horizon meets the sea at a finite distance.

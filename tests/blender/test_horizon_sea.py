@@ -56,20 +56,28 @@ CAMERAS = [  # location, rotation (degrees), lens
 
 
 @pytest.mark.parametrize("where", CAMERAS[1:])
-def test_levels_are_welded_with_no_crack(scene, camera, where):
-    """Every edge with one face lies on the sea's outer rim: no crack or T-junction between levels
-    (an unwelded seam would leave one-face edges inside), and no edge has three faces."""
+def test_levels_meet_with_no_crack(scene, camera, where):
+    """Every edge with one face inside the sea (a level's rim, or the hole it fits in) coincides
+    exactly with a one-face edge of the neighbouring level, end for end: no crack and no
+    T-junction. Only the sea's outer rim is left unmatched, and no edge has three faces."""
     camera.location, rot, camera.data.lens = where
     camera.rotation_euler = Euler([math.radians(a) for a in rot])
     sea = horizon_sea(scene)
     co, edges, faces = evaluated_mesh(sea)
     assert faces.max() <= 2
     rim = edges[faces == 1]
-    mid = co[rim].mean(axis=1)[:, :2] - np.array(camera.location[:2])
+    a, b = co[rim[:, 0], :2], co[rim[:, 1], :2]
+    keep = np.linalg.norm(a - b, axis=1) > 0  # a collapsed vertex leaves zero-length edges
+    a, b = a[keep], b[keep]
+    key = np.sort(np.stack([a, b], axis=1).view(np.dtype((np.void, 8))).reshape(-1, 2), axis=1)
+    seg, count = np.unique(key, axis=0, return_counts=True)
+    assert count.max() <= 2
+    single = seg[count == 1].view(np.float32).reshape(-1, 4)
+    mid = 0.5 * (single[:, :2] + single[:, 2:]) - np.array(camera.location[:2])
     cheb = np.abs(mid).max(axis=1)
     layout = lod.layout(camera.location.z, 120.0, camera_follow.pixel_angle(scene, camera), 1.0)
-    reach = layout.reach
-    assert cheb.min() > 0.95 * reach, f"one-face edges inside the sea, {cheb.min():.1f} m from the camera"
+    assert cheb.min() > 0.95 * layout.reach, f"an unmatched edge {cheb.min():.1f} m from the camera: a crack"
+    assert (count == 2).sum() > 4 * layout.n  # the seams were there to be matched
     assert len(co) <= 400_000
 
 
