@@ -179,3 +179,23 @@ def test_the_pixel_angle_follows_the_lens(scene, camera):
     bpy.context.evaluated_depsgraph_get().update()  # the depsgraph handler sees the camera edit
     derive.on_depsgraph_update(scene, None)
     assert sea_object.compat.modifier_input(mod, ident) == pytest.approx(first / 2, rel=0.01)
+
+
+def test_a_scene_file_sea_is_sized_for_its_render(root):
+    """The batch path fits the horizon sea to the scene file's resolution, as the panel's sea is
+    fitted to the artist's: at 320 px a 28 mm lens is 2 tan(32.7 deg) / 320 = 4.0e-3 rad a pixel."""
+    from seawater_addon.blender.batch import scene_build
+    from seawater_addon.core.scene_file import parse_scene
+
+    spec = parse_scene(
+        {"camera": {"lens": 28.0}, "sea": {"waves": 4}, "render": {"resolution": [320, 180]}}, "fit.toml"
+    )
+    scene = scene_build.build_scene(spec)
+    try:
+        sea = next(o for o in scene.objects if sea_object.is_sea(o))
+        mod = sea_object.sea_modifier(sea)
+        ident = sea_object.node_groups.groups.socket_identifier(mod.node_group, "Pixel Angle")
+        want = 2.0 * math.tan(math.atan(18.0 / 28.0)) / 320.0
+        assert sea_object.compat.modifier_input(mod, ident) == pytest.approx(want, rel=1e-3)
+    finally:
+        bpy.data.scenes.remove(scene)

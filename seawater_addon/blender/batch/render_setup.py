@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 from ..compat import EEVEE_ENGINE
+from ..sea import camera_follow
 
 ENGINE_IDS = {"EEVEE": EEVEE_ENGINE, "CYCLES": "CYCLES"}
 
@@ -42,6 +43,8 @@ def configure(
     if resolution is not None:
         scene.render.resolution_x, scene.render.resolution_y = resolution
         scene.render.resolution_percentage = 100
+        # A horizon sea sizes its triangles in pixels of this render: refit its pixel angle.
+        camera_follow.follow(scene, None)
     if engine == "EEVEE":
         scene.eevee.taa_render_samples = samples
         _eevee_ray_tracing(scene.eevee)

@@ -70,7 +70,6 @@ def _fill(scene, spec: SceneSpec):
     if spec.sea_enabled:
         mat = shading.sea_material(spec.sea, spec.shading, name=spec.name + " Sea", scene=scene)
         sea = sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)
-        camera_follow.update_inputs(sea, scene)
         short = camera_follow.clip_shortfall(sea, scene)
         if short is not None:
             print(
