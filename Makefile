@@ -47,7 +47,7 @@ LINT       := .venv-lint
 LINT_STAMP := $(LINT)/.requirements-installed
 STUBS      := fake-bpy-module-4-5==20260730 fake-bpy-module-5-0==20260730 fake-bpy-module-5-2==20260730
 
-.PHONY: venv render test test-fast test-matrix pytest lint extension validate bench figures reliability clean
+.PHONY: venv render test test-fast test-matrix pytest lint extension validate bench figures reliability sea-states clean
 
 venv: $(STAMP)
 
@@ -110,6 +110,10 @@ bench: $(STAMP)
 
 figures: $(STAMP)
 	$(PY) -m seawater_addon figures --out out/figures
+
+## docs/sea-states.md: the sea states against Pierson-Moskowitz, JONSWAP, Cox-Munk and Monahan.
+sea-states: $(STAMP)
+	$(PY) -m seawater_addon.core.sea_state_tables > docs/sea-states.md
 
 clean:
 	rm -rf out dist .pytest_cache

@@ -107,6 +107,14 @@ def lost_slope(amp, kx, ky, fade):
     return 0.5 * amp * amp * (kx * kx + ky * ky) * (1.0 - fade * fade)
 
 
+def map_lost(footprint, shortest, longest):
+    """The share of the detail map's mean-square slope in waves under 4 pixels of ``footprint``
+    metres: its band (``shortest`` to ``longest``) is a saturation range, whose slope variance is
+    spread evenly over log k (alpha/2 ln(k2/k1)), so the share lost grows with log(footprint)."""
+    octaves = maximum(log2(longest / shortest), 1e-6)
+    return clamp(log2(4.0 * footprint / shortest) / octaves, 0.0, 1.0)
+
+
 def curvature_drop(r2):
     """How far the sea lies below the camera's tangent plane at horizontal distance^2 r2."""
     return r2 / (2.0 * EARTH_RADIUS)

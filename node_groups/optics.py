@@ -23,6 +23,30 @@ def reflect(I, N):
     return I - scale(N, 2.0 * dot(N, I))
 
 
+def valid_reflection_normal(Ng, V, N):
+    """The shading normal N bent towards the geometric normal Ng (both facing the viewer V) just
+    far enough that the mirror direction of V stays above the surface: R . Ng >= min(0.9 V.Ng, 0.01).
+
+    This is Cycles' ensure_valid_specular_reflection (Schuessler et al. 2017, "Microfacet-based
+    normal mapping for robust Monte Carlo path tracing", as Cycles solves it in the plane of N and
+    Ng). Cycles applies it inside its closures; EEVEE does not, so a strong normal map reflected
+    the sea below the horizon in EEVEE and the sky in Cycles. Applied here, both agree.
+    """
+    R = scale(N, 2.0 * dot(N, V)) - V
+    iz = dot(V, Ng)
+    threshold = minimum(0.9 * iz, 0.01)
+    X = normalize(N - scale(Ng, dot(N, Ng)))
+    ix = dot(V, X)
+    a = maximum(ix * ix + iz * iz, 1e-12)
+    b = 2.0 * (a + iz * threshold)
+    c = (threshold + iz) * (threshold + iz)
+    root = sqrt(maximum(b * b - 4.0 * a * c, 0.0))
+    side = 2.0 * greater(ix * -1.0, 0.0) - 1.0  # + where V leans away from X, as Cycles picks it
+    nz2 = clamp(0.25 * (b + side * root) / a, 0.0, 1.0)
+    bent = scale(X, sqrt(1.0 - nz2)) + scale(Ng, sqrt(nz2))
+    return normalize(vmix(bent, N, greater(dot(Ng, R), threshold)))
+
+
 def schlick_f0(n1, n2):
     """Reflectance at normal incidence from the two refractive indices."""
     r = (n1 - n2) / (n1 + n2)

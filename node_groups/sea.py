@@ -15,10 +15,12 @@ from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 5  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 6  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
+# 6: Map Shortest / Map Longest: the detail map's band, whose share below a pixel is "detail lost"
+#    on every sea (a patch too), for the shader to hand to the roughness
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -28,7 +30,7 @@ ATTR_HEIGHT = "seawater_height"
 ATTR_FOAM = "seawater_foam"
 ATTR_JACOBIAN = "seawater_jacobian"
 ATTR_LOST_SLOPE = "seawater_slope_lost"  # mean-square slope the horizon sea's fade left to the shader
-ATTR_DETAIL_LOST = "seawater_detail_lost"  # 1 where a horizon sea's pixels are too wide for the detail map
+ATTR_DETAIL_LOST = "seawater_detail_lost"  # share of the detail map's slopes narrower than a pixel
 UV_MAP = "UVMap"
 EXTENTS = ("PATCH", "HORIZON")  # the Extent input's values, in order
 
@@ -51,6 +53,8 @@ INPUTS = (
     ("Pixel Angle", "FLOAT", 3.75e-4),
     ("Min Wavelength", "FLOAT", 1.0),
     ("Material", "MATERIAL", None),
+    ("Map Shortest", "FLOAT", 0.078125),  # the detail map's Nyquist wavelength, 2 tile / pixels
+    ("Map Longest", "FLOAT", 1.0),  # its longest wave: the shortest the geometry holds
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
 
@@ -97,10 +101,9 @@ def _build(tree):
     uv.inputs["Name"].default_value = UV_MAP
     b.link(flat, uv.inputs["Geometry"])
     b.link(uv_vec.outputs["Vector"], uv.inputs["Value"])
-    # The detail map's longest waves (min_wavelength) fade out where a pixel is a quarter of them
-    # wide (lod.wave_fade of twice the footprint); a patch keeps its map everywhere.
+    # The share of the detail map's slopes in waves under 4 pixels wide (lod.map_lost), on any sea.
     footprint = expr.sqrt(dxr * dxr + dyr * dyr + cam["z"] * cam["z"]) * inp("Pixel Angle")
-    lost_map = _pick(b, "FLOAT", horizon, 0.0, 1.0 - lod.wave_fade(inp("Min Wavelength"), 2.0 * footprint), depth=66)
+    lost_map = lod.map_lost(footprint, inp("Map Shortest"), inp("Map Longest")).socket
     detail = b.node("GeometryNodeStoreNamedAttribute", depth=67, data_type="FLOAT", domain="POINT")
     detail.inputs["Name"].default_value = ATTR_DETAIL_LOST
     b.link(uv.outputs["Geometry"], detail.inputs["Geometry"])

@@ -23,14 +23,17 @@
 from __future__ import annotations
 
 from . import expr, optics
-from .expr import Sock, dot, equal, maximum, normalize, scale, splat, sqrt, vexp, vmix
+from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, splat, sqrt, vexp, vmix
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 7  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 8  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
+# 8: Roughness 0 means automatic: Beckmann's m^2 is then Auto Slope Variance (core.sea_state);
+#    Detail Slope Variance: the map's slopes, handed to m^2 in the share Detail Lost (on any sea);
+#    the shading normal is kept valid for reflection as Cycles does (optics.valid_reflection_normal)
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -40,7 +43,7 @@ INPUTS = (
     ("Normal", "VECTOR", (0.0, 0.0, 0.0)),
     ("Use Normal Map", "FLOAT", 1.0, 0.0, 1.0),
     ("IOR", "FLOAT", 1.333, 1.0, 4.0),
-    ("Roughness", "FLOAT", 0.2, 0.001, 1.0),
+    ("Roughness", "FLOAT", 0.0, 0.0, 1.0),
     ("Ks", "FLOAT", optics.PI / 4.0, 0.0, 10.0),
     ("Water Color", "COLOR", (0.02, 0.12, 0.16, 1.0)),
     ("Absorption", "VECTOR", (0.45, 0.07, 0.03)),
@@ -58,6 +61,8 @@ INPUTS = (
     # Added last: drivers address the inputs by index (the sun's highlight), so new ones go at the end.
     ("Slope Variance", "FLOAT", 0.0, 0.0, 10.0),
     ("Detail Lost", "FLOAT", 0.0, 0.0, 1.0),
+    ("Auto Slope Variance", "FLOAT", 0.04, 0.0, 10.0),
+    ("Detail Slope Variance", "FLOAT", 0.0, 0.0, 10.0),
 )
 # Terms also available as plain values, for AOV passes (compiled only where something uses them).
 PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
@@ -101,8 +106,15 @@ def _build(tree):
     geo = b.node("ShaderNodeNewGeometry", depth=0)
     N_geo = Sock(b, geo.outputs["Normal"], vector=True)
     V = Sock(b, geo.outputs["Incoming"], vector=True)
-    # A horizon sea's far pixels are wider than the detail map's waves: the map fades out there.
-    N = normalize(vmix(N_geo, inp("Normal", True), inp("Use Normal Map") * (1.0 - inp("Detail Lost"))))
+    # Where pixels are wider than the detail map's shorter waves (the share Detail Lost of its slope
+    # variance), the map's slopes shrink by sqrt(1 - lost) and the lost variance joins m^2 below.
+    use_map = inp("Use Normal Map")
+    lost = clamp(inp("Detail Lost"), 0.0, 1.0)
+    N_shading = normalize(vmix(N_geo, inp("Normal", True), use_map * sqrt(1.0 - lost)))
+    # The geometric normal, turned to the viewer, keeps every mirror direction above the surface.
+    Ng = normalize(Sock(b, geo.outputs["True Normal"], vector=True))
+    Ng = scale(Ng, 2.0 * greater(dot(Ng, V), 0.0) - 1.0)
+    N = optics.valid_reflection_normal(Ng, V, N_shading)
     I = scale(V, -1.0)
     L = normalize(inp("Sun Direction", True))
     ior = inp("IOR")
@@ -110,9 +122,17 @@ def _build(tree):
     R = optics.reflect(I, N)
     T, _tir = optics.refract(I, N, 1.0, ior)
     F_view, _f0 = optics.fresnel(dot(N, V), 1.0, ior)
-    # Beckmann's m^2 is the mean-square slope: the waves the geometry no longer carries add theirs
+    # Beckmann's m^2 is the mean-square slope: the artist's m, or with Roughness 0 the slopes of the
+    # sea the geometry and map do not carry; the waves a horizon sea's geometry hands on add theirs
     # (Bruneton, Neyret and Holzschuch 2010).
-    m = sqrt(inp("Roughness") * inp("Roughness") + maximum(inp("Slope Variance"), 0.0))
+    r = inp("Roughness")
+    m2 = r * r + (1.0 - greater(r, 0.0)) * maximum(inp("Auto Slope Variance"), 0.0)
+    # Slopes narrower than a pixel (the detail map's lost share, the geometry's faded waves) and, with
+    # the map off, all of the map's: they widen the highlight. (They would blur the sky's reflection
+    # too, but EEVEE's rough reflections come out ~0.02 darker than Cycles': docs/light-model.md.)
+    map_slopes = maximum(inp("Detail Slope Variance"), 0.0)
+    unresolved = (1.0 - use_map + use_map * lost) * map_slopes + maximum(inp("Slope Variance"), 0.0)
+    m = sqrt(m2 + unresolved)
     spec, F, D, G = optics.cook_torrance(N, V, L, m, 1.0, ior, inp("Ks"), inp("Sun Irradiance"))
 
     # Beer-Lambert down the refracted ray to a flat floor: path = depth / |T.z|.

@@ -34,6 +34,8 @@ def debug_scene(sun_dir=(0.3, -0.4, 0.866), roughness=0.3, ior=1.333, size=48, i
 
     me = uv_sphere_mesh("ball", 1.6)
     mat = shading.sea_material(shading={"roughness": roughness, "ior": ior, "normal_map": False}, sun=sun, scene=scene)
+    # The light model alone: the detail map's slopes (off here) would widen the highlight.
+    shading.surface_node(mat).inputs["Detail Slope Variance"].default_value = 0.0
     me.materials.append(mat)
     ball = bpy.data.objects.new("ball", me)
     scene.collection.objects.link(ball)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import waves as W
+from . import spectra
 from .params import SeaParams
 
 LAYERS = ((1.0, 1.0), (1.618, 0.786))  # (scale, speed factor): two incommensurate layers
@@ -26,7 +26,7 @@ class DetailLayer:
 
 def detail_layers(sea: SeaParams, tile: float) -> tuple:
     """The layers of the detail map over ``sea``, one map tile covering ``tile`` metres."""
-    speed = float(W.phase_speed(2.0 * np.pi / sea.shortest_geometry_wavelength, sea.depth))
+    speed = float(spectra.phase_speed(2.0 * np.pi / sea.shortest_geometry_wavelength, sea.depth))
     wind = math.radians(sea.wind_direction)
     out = []
     for scale, rate in LAYERS:

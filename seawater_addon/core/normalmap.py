@@ -175,7 +175,7 @@ def detail_normal_map(size_px, tile_m, spectrum_fn, k_min, wind_dir_rad, spreadi
     the wind; the slopes come from one inverse FFT each (i kx h, i ky h). The map covers
     one tile in u (+x) and v (+y), so it repeats seamlessly.
     """
-    from . import waves as W
+    from . import spectra
 
     check_image_size(size_px, size_px)
     if tile_m <= 0 or not np.isfinite(tile_m):
@@ -186,9 +186,9 @@ def detail_normal_map(size_px, tile_m, spectrum_fn, k_min, wind_dir_rad, spreadi
     kx, ky = np.meshgrid(m * dk, m * dk, indexing="xy")  # [row=y, col=x]
     k = np.hypot(kx, ky)
     kk = np.where(k > 0, k, 1.0)
-    omega = W.omega_of_k(kk, depth)
+    omega = spectra.omega_of_k(kk, depth)
     # Variance per lattice cell: S(omega) domega/dk * D(theta) / k * dk^2 (polar -> cartesian).
-    S = spectrum_fn(omega) * W.group_velocity(kk, depth)
+    S = spectrum_fn(omega) * spectra.group_velocity(kk, depth)
     theta = np.arctan2(ky, kx) - wind_dir_rad
     D = np.cos(theta / 2.0) ** (2.0 * spreading)
     D /= trapezoid(np.cos(np.linspace(-np.pi, np.pi, 2049) / 2.0) ** (2.0 * spreading), dx=2 * np.pi / 2048)

@@ -11,6 +11,8 @@ import math
 from dataclasses import dataclass, field, fields, make_dataclass
 from typing import Any
 
+from . import spectra
+
 GRID_RESOLUTION_MAX = 2048  # vertices per side: 4.2M vertices, the top of the paper's Figure 9
 WAVES_MAX = 256
 BYTES_PER_VERTEX = 160  # measured order of a displaced GN grid with UVs and 3 attributes
@@ -114,21 +116,63 @@ SEA_SPECS = (
     Spec("spectrum", str, "JONSWAP", choices=SPECTRA, doc="Ocean wave spectrum"),
     Spec("waves", int, 16, 1, WAVES_MAX, doc="Number of wave components K (the detail normal map adds the small ones)"),
     Spec("seed", int, 1, 0, 2**31 - 1, doc="Random seed of directions and phases"),
-    Spec("wind_speed", float, 8.0, 0.0, 60.0, doc="Wind speed at 10-19.5 m, metres per second"),
+    Spec(
+        "wind_speed",
+        float,
+        8.0,
+        0.0,
+        60.0,
+        doc="Wind speed 10 m above the sea (U10), metres per second; Pierson-Moskowitz reads it at 19.5 m "
+        "and Cox-Munk at 12.5 m through the log profile",
+    ),
     Spec("wind_direction", float, 0.0, -360.0, 360.0, doc="Direction the wind blows towards, degrees from +X"),
     Spec("fetch", float, 100_000.0, 0.0, 1e7, lo_open=True, doc="Fetch (JONSWAP) in metres"),
-    Spec("depth", float, 200.0, 0.0, 1e5, lo_open=True, doc="Water depth in metres (finite-depth dispersion)"),
+    Spec(
+        "depth",
+        float,
+        200.0,
+        0.0,
+        1e5,
+        lo_open=True,
+        doc="Water depth in metres (dispersion, TMA spectrum, breaking height 0.78 d)",
+    ),
     Spec("spreading", float, 8.0, 0.0, 100.0, doc="Directional spreading exponent s of cos^2s(theta/2)"),
     Spec("gamma", float, 3.3, 1.0, 10.0, doc="JONSWAP peak enhancement"),
     Spec("sigma", float, 0.0, 0.0, 1.0, doc="JONSWAP peak width; 0 uses 0.07 below / 0.09 above the peak"),
     Spec("min_wavelength", float, 1.0, 0.0, 1e4, lo_open=True, doc="Shortest wave in metres"),
-    Spec("max_wavelength", float, 200.0, 0.0, 1e5, lo_open=True, doc="Longest wave in metres"),
+    Spec(
+        "max_wavelength",
+        float,
+        0.0,
+        0.0,
+        1e5,
+        doc="Longest wave in metres; 0: automatic, from the spectrum's peak so the waves hold its energy",
+    ),
+    Spec(
+        "swell_height",
+        float,
+        0.0,
+        0.0,
+        30.0,
+        doc="Significant height of a swell added to the wind sea, metres; 0: none",
+    ),
+    Spec("swell_period", float, 10.0, 1.0, 30.0, doc="Peak period of the swell, seconds"),
+    Spec("swell_direction", float, 0.0, -360.0, 360.0, doc="Direction the swell travels towards, degrees from +X"),
+    Spec("swell_spreading", float, 40.0, 0.0, 100.0, doc="Directional spreading exponent s of the swell"),
+    Spec("swell_waves", int, 8, 1, 64, doc="Wave components of the swell (added to Waves)"),
     Spec("choppiness", float, 0.0, 0.0, 4.0, doc="Horizontal (Gerstner) displacement; 0 is the paper's height field"),
     Spec("tile", bool, False, doc="Snap waves to the tile lattice so the sea repeats every 'size' metres"),
     Spec("loop_period", float, 0.0, 0.0, 1e5, doc="Seconds after which the animation repeats; 0 for no loop"),
     Spec("time_scale", float, 1.0, 0.0, 100.0, doc="Simulation seconds per scene second"),
     Spec("time_offset", float, 0.0, -1e6, 1e6, doc="Simulation time at frame 0, seconds"),
-    Spec("foam_threshold", float, 0.6, -2.0, 2.0, doc="Foam where the Jacobian falls below this"),
+    Spec(
+        "foam_auto",
+        bool,
+        True,
+        doc="Foam cover from the wind: the whitecap fraction Monahan and O'Muircheartaigh measured "
+        "(off: Foam Threshold)",
+    ),
+    Spec("foam_threshold", float, 0.6, -2.0, 2.0, doc="Foam where the Jacobian falls below this (Foam Auto off)"),
     Spec("foam_softness", float, 0.3, 0.0, 10.0, lo_open=True, doc="Jacobian range over which foam fades in"),
     Spec("foam_fade", float, 0.0, 0.0, 60.0, doc="Seconds foam lingers after a crest breaks (e-folding); 0: no memory"),
     Spec("foam_history", int, 6, 1, 64, doc="Past instants the lingering foam is sampled at (cost: one Jacobian each)"),
@@ -152,6 +196,9 @@ class _SeaChecks:
     min_wavelength: float
     max_wavelength: float
     tile: bool
+    waves: int
+    swell_height: float
+    swell_waves: int
 
     @property
     def nyquist_wavelength(self):
@@ -166,24 +213,43 @@ class _SeaChecks:
         """Where the geometry's waves stop and the detail normal map takes over."""
         return max(self.min_wavelength, self.nyquist_wavelength)
 
+    @property
+    def longest_wavelength(self):
+        """The band's longest wave: max_wavelength, or where that is 0 the automatic one
+        (spectra.auto_max_wavelength), at least 4x the shortest and, tiled, at most the tile."""
+        if self.max_wavelength > 0:
+            return self.max_wavelength
+        auto = spectra.auto_max_wavelength(self)
+        floor = 4.0 * self.shortest_geometry_wavelength
+        wavelength = floor if auto is None else max(auto, floor)
+        return min(wavelength, self.size) if self.tile else wavelength
+
+    @property
+    def wave_count(self):
+        """Rows of the wave table: the wind sea's waves and the swell's."""
+        return self.waves + (self.swell_waves if self.swell_height > 0 else 0)
+
     def __post_init__(self):
         for f in fields(self):  # pyright: ignore[reportArgumentType]  self is the generated dataclass
             SEA[f.name].check(getattr(self, f.name))
-        if self.min_wavelength >= self.max_wavelength:
-            raise ParameterError(
-                f"min_wavelength: expected a number below max_wavelength ({self.max_wavelength:g}), "
-                f"got {self.min_wavelength:g}"
-            )
+        longest = self.longest_wavelength
+        named = f"max_wavelength ({longest:g} m{', automatic' if self.max_wavelength == 0 else ''})"
+        if self.min_wavelength >= longest:
+            raise ParameterError(f"min_wavelength: expected a number below {named}, got {self.min_wavelength:g}")
         nyquist = self.nyquist_wavelength
-        if nyquist >= self.max_wavelength:
+        if nyquist >= longest:
             raise ParameterError(
                 f"resolution: {self.resolution} vertices over {self.size:g} m hold no wave shorter than "
-                f"{nyquist:g} m, above max_wavelength ({self.max_wavelength:g} m); raise resolution or max_wavelength"
+                f"{nyquist:g} m, above {named}; raise resolution or max_wavelength"
             )
         if self.tile and self.max_wavelength > self.size:
             raise ParameterError(
                 f"max_wavelength: a tiled sea needs waves no longer than size ({self.size:g} m), "
                 f"got {self.max_wavelength:g}"
+            )
+        if self.wave_count > WAVES_MAX:
+            raise ParameterError(
+                f"swell_waves: waves ({self.waves}) and swell_waves ({self.swell_waves}) together exceed {WAVES_MAX}"
             )
 
     @classmethod
@@ -239,7 +305,15 @@ def defaults(specs):
 
 SHADING_SPECS = (
     Spec("ior", float, 1.333, 1.0, 4.0, doc="Refractive index of the water (air is 1.0)"),
-    Spec("roughness", float, 0.2, 0.0, 1.0, lo_open=True, doc="Beckmann RMS slope m of the sun highlight"),
+    Spec(
+        "roughness",
+        float,
+        0.0,
+        0.0,
+        1.0,
+        doc="Beckmann RMS slope m of the sun highlight; 0: automatic, the slopes of Cox and Munk's "
+        "sea that neither the geometry nor the detail map carries",
+    ),
     Spec("ks", float, math.pi / 4.0, 0.0, 10.0, doc="Specular reflectance k_s of Eq. 5 (pi/4: normalised lobe)"),
     Spec("water_color", tuple, (0.02, 0.12, 0.16), length=3, doc="Colour the water body scatters back (linear RGB)"),
     Spec("absorption", tuple, (0.45, 0.07, 0.03), length=3, doc="Absorption per metre, RGB (Beer-Lambert)"),
@@ -249,7 +323,14 @@ SHADING_SPECS = (
     Spec("refraction", bool, True, doc="Refract into the water (Eq. 3)"),
     Spec("specular", bool, True, doc="The sun's Cook-Torrance highlight (Eqs. 5-6)"),
     Spec("normal_map", bool, True, doc="Detail normal map on top of the geometry normal"),
-    Spec("normal_map_strength", float, 0.6, 0.0, 10.0, doc="Strength of the detail normal map"),
+    Spec(
+        "normal_map_strength",
+        float,
+        1.0,
+        0.0,
+        10.0,
+        doc="Strength of the detail normal map; 1: the slopes of the waves it holds",
+    ),
     Spec("detail_tile", float, 20.0, 0.0, 1e4, lo_open=True, doc="Size of one tile of the detail map, metres"),
     Spec("detail_size", int, 512, 16, 8192, doc="Pixels per side of the detail normal map"),
     Spec("foam", bool, True, doc="Foam where the surface folds"),

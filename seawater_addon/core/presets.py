@@ -1,8 +1,19 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Built-in sea presets: physically sensible sets of sea and shading values.
 
-Wind and fetch follow the usual sea states (Beaufort 1, 4 and 8; Hs from the spectra: about
-0.02 m, 1.2 m and 5 m). Absorption per RGB channel comes from :func:`water_absorption`:
+Each sea-state preset says what it is in ``state``: its significant height Hs (m), peak period
+Tp (s) and WMO sea state (code 3700), measured by tests/blender/test_sea_states_mesh.py on the
+evaluated surface; docs/sea-states.md tabulates them (``make sea-states``):
+
+    preset             wind      Beaufort  Hs (m)  Tp (s)  WMO sea state
+    calm               1 m/s     1         0.08    12.0    1 calm (rippled); a 0.08 m swell
+    tropical_shallows  4 m/s     3         0.17    1.7     2 smooth; 3 m deep (TMA)
+    sunset             4 m/s     3         0.49    3.1     2 smooth
+    moderate           7 m/s     4         1.5     5.4     4 moderate
+    storm              19 m/s    8         8.6     14.6    7 high
+
+Their band, roughness and foam threshold are automatic (core.spectra, core.sea_state).
+Absorption per RGB channel comes from :func:`water_absorption`:
 pure water (Pope & Fry 1997) plus dissolved organic matter (Bricaud, Morel & Prieur 1981);
 only the storm's is a hand-set guess for stirred-up water.
 The water presets (clear_ocean, coastal, tropical_shallows) differ in that organic matter.
@@ -36,55 +47,57 @@ OCEAN = water_absorption(CDOM_440["clear_ocean"])
 
 PRESETS = {
     "calm": {
-        "description": "Glassy calm: light air (Beaufort 1), long swell only",
+        "description": "Calm: light air (Beaufort 1, 1 m/s) ripples on a long, low swell",
+        "state": {"hs": 0.08, "tp": 12.0, "wmo": 1},
         "sea": {
             "spectrum": "PIERSON_MOSKOWITZ",
-            "wind_speed": 2.0,
+            "wind_speed": 1.0,
             "fetch": 20_000.0,
             "choppiness": 0.0,
             "waves": 12,
-            "max_wavelength": 60.0,
+            "swell_height": 0.08,
+            "swell_period": 12.0,
+            "swell_waves": 6,
         },
-        "shading": {"roughness": 0.06, "water_color": (0.01, 0.04, 0.06), "absorption": OCEAN},
+        "shading": {"roughness": 0.0, "water_color": (0.01, 0.04, 0.06), "absorption": OCEAN},
     },
     "moderate": {
         "description": "Moderate breeze (Beaufort 4, 7 m/s), fetch-limited JONSWAP sea",
+        "state": {"hs": 1.5, "tp": 5.4, "wmo": 4},
         "sea": {
             "spectrum": "JONSWAP",
             "wind_speed": 7.0,
             "fetch": 100_000.0,
             "choppiness": 0.7,
             "waves": 24,
-            "max_wavelength": 150.0,
         },
-        "shading": {"roughness": 0.15, "water_color": (0.01, 0.05, 0.07), "absorption": OCEAN},
+        "shading": {"roughness": 0.0, "water_color": (0.01, 0.05, 0.07), "absorption": OCEAN},
     },
     "storm": {
         "description": "Gale (Beaufort 8, 19 m/s): fully developed sea, steep crests and foam",
+        "state": {"hs": 8.6, "tp": 14.6, "wmo": 7},
         "sea": {
             "spectrum": "PIERSON_MOSKOWITZ",
             "wind_speed": 19.0,
             "fetch": 500_000.0,
             "choppiness": 1.8,
             "waves": 48,
-            "max_wavelength": 400.0,
-            "foam_threshold": 0.5,
             "foam_fade": 2.0,
             "foam_history": 4,
         },
-        "shading": {"roughness": 0.3, "water_color": (0.015, 0.04, 0.045), "absorption": (0.5, 0.1, 0.06)},
+        "shading": {"roughness": 0.0, "water_color": (0.015, 0.04, 0.045), "absorption": (0.5, 0.1, 0.06)},
     },
     "sunset": {
-        "description": "A gentle sea under a low sun: long glitter path, warm light",
+        "description": "A gentle breeze (Beaufort 3, 4 m/s) under a low sun: long glitter path, warm light",
+        "state": {"hs": 0.49, "tp": 3.1, "wmo": 2},
         "sea": {
             "spectrum": "JONSWAP",
             "wind_speed": 4.0,
             "fetch": 50_000.0,
             "choppiness": 0.4,
             "waves": 24,
-            "max_wavelength": 100.0,
         },
-        "shading": {"roughness": 0.12, "water_color": (0.008, 0.025, 0.04), "absorption": OCEAN},
+        "shading": {"roughness": 0.0, "water_color": (0.008, 0.025, 0.04), "absorption": OCEAN},
     },
     "clear_ocean": {
         "description": "Water only: clear open-ocean water (blue, red gone within a few metres)",
@@ -97,7 +110,8 @@ PRESETS = {
         "shading": {"water_color": (0.02, 0.05, 0.03), "absorption": water_absorption(CDOM_440["coastal"])},
     },
     "tropical_shallows": {
-        "description": "Clear water a few metres over sand: short fetch, finite depth",
+        "description": "Clear water 3 m over sand: gentle breeze (Beaufort 3, 4 m/s), short fetch, TMA spectrum",
+        "state": {"hs": 0.17, "tp": 1.7, "wmo": 2},
         "sea": {
             "spectrum": "JONSWAP",
             "wind_speed": 4.0,
@@ -105,10 +119,9 @@ PRESETS = {
             "depth": 3.0,
             "choppiness": 0.3,
             "waves": 24,
-            "max_wavelength": 40.0,
         },
         "shading": {
-            "roughness": 0.1,
+            "roughness": 0.0,
             "water_color": (0.02, 0.09, 0.09),
             "absorption": water_absorption(CDOM_440["tropical_shallows"]),
         },

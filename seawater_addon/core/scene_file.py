@@ -14,6 +14,7 @@ from pathlib import Path
 from .normalmap import NORMAL_MAP_SPECS
 from .params import ParameterError, SeaParams, Spec, check_known, check_shading, defaults, spec_table
 from .presets import preset
+from .waves import band_warning
 
 ENGINES = ("EEVEE", "CYCLES")
 FORMATS = ("PNG", "EXR")
@@ -84,6 +85,11 @@ class SceneSpec:
     sea: SeaParams
     sea_enabled: bool
     shading: dict
+
+    def warnings(self) -> list:
+        """What the file asks for that works but is probably not meant, one line each."""
+        band = band_warning(self.sea) if self.sea_enabled else None
+        return [] if band is None else [f"{self.path}: [sea] {band}"]
 
 
 def _section(values, specs, where):

@@ -1,10 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Ocean spectra, deterministic wave sets and the numpy reference of the height field.
+"""Deterministic wave sets drawn from a sea's spectra, and the numpy reference of the height field.
 
-Pure numpy: no bpy. Units are SI (metres, seconds, radians). Spectra are one-sided
-frequency spectra S(omega) in m^2 s, so the variance of the surface is m0 = int S domega and
-the significant wave height is Hs = 4 sqrt(m0) (the spectral definition H_m0; see e.g.
-Holthuijsen, "Waves in Oceanic and Coastal Waters", 2007, section 4.2).
+Pure numpy: no bpy. Units are SI (metres, seconds, radians). The spectra, dispersion and the
+measured laws they follow are in core.spectra.
 """
 
 from __future__ import annotations
@@ -15,120 +13,49 @@ import numpy as np
 from numpy.typing import DTypeLike
 
 from ..node_library import node_groups
+from . import spectra as S
 from .numerics import trapezoid
 from .params import SeaParams
 
 waves_formula = node_groups.waves
-
-G = 9.80665  # standard gravity, m/s^2
-PM_ALPHA = 8.1e-3  # Phillips' constant as used by Pierson & Moskowitz (1964)
-PM_BETA = 0.74
-
-
-# --------------------------------------------------------------------------------------
-# Dispersion
-
-
-def omega_of_k(k, depth):
-    """Finite-depth dispersion: omega^2 = g k tanh(k d)."""
-    k = np.asarray(k, np.float64)
-    return np.sqrt(G * k * np.tanh(k * depth))
-
-
-def k_of_omega(omega, depth):
-    """Invert the dispersion relation by Newton's method (deep-water start)."""
-    omega = np.asarray(omega, np.float64)
-    k = np.maximum(omega * omega / G, 1e-12)
-    # Shallow water needs a better start: omega = k sqrt(g d).
-    k = np.maximum(k, omega / np.sqrt(G * depth))
-    for _ in range(50):
-        th = np.tanh(k * depth)
-        f = G * k * th - omega * omega
-        df = G * th + G * k * depth * (1.0 - th * th)
-        step = f / df
-        k = np.maximum(k - step, 1e-12)
-        if np.all(np.abs(step) <= 1e-14 * k):
-            break
-    return k
-
-
-def group_velocity(k, depth):
-    k = np.asarray(k, np.float64)
-    th = np.tanh(k * depth)
-    w = omega_of_k(k, depth)
-    return (G * th + G * k * depth * (1.0 - th * th)) / (2.0 * w)
-
-
-def phase_speed(k, depth):
-    """c = omega / k = sqrt(g/k tanh(k d))."""
-    k = np.asarray(k, np.float64)
-    return np.sqrt(G / k * np.tanh(k * depth))
-
-
-# --------------------------------------------------------------------------------------
-# Spectra S(omega), one-sided, m^2 s
-
-
-def pierson_moskowitz(omega, wind_speed):
-    """Pierson & Moskowitz (1964), wind speed at 19.5 m: alpha g^2 w^-5 exp(-beta (w0/w)^4)."""
-    omega = np.asarray(omega, np.float64)
-    if wind_speed <= 0:
-        return np.zeros_like(omega)
-    w0 = G / wind_speed
-    return PM_ALPHA * G**2 / omega**5 * np.exp(-PM_BETA * (w0 / omega) ** 4)
-
-
-def jonswap(omega, wind_speed, fetch, gamma=3.3, sigma=0.0):
-    """Hasselmann et al. (1973) with the fetch laws of alpha and the peak frequency."""
-    omega = np.asarray(omega, np.float64)
-    if wind_speed <= 0:
-        return np.zeros_like(omega)
-    alpha = 0.076 * (wind_speed**2 / (fetch * G)) ** 0.22
-    wp = 22.0 * (G * G / (wind_speed * fetch)) ** (1.0 / 3.0)
-    sig = np.full_like(omega, sigma) if sigma > 0 else np.where(omega <= wp, 0.07, 0.09)
-    r = np.exp(-((omega - wp) ** 2) / (2.0 * sig**2 * wp**2))
-    return alpha * G**2 / omega**5 * np.exp(-1.25 * (wp / omega) ** 4) * gamma**r
-
-
-def phillips(omega, wind_speed, depth):
-    """Phillips' saturation range F(k) = alpha/2 k^-3 exp(-1/(k L)^2), L = U^2/g, as S(omega).
-
-    The exp(-1/(kL)^2) cut-off is Tessendorf's (2001); alpha is Phillips' constant, so in
-    deep water the tail equals the Pierson-Moskowitz one.
-    """
-    omega = np.asarray(omega, np.float64)
-    if wind_speed <= 0:
-        return np.zeros_like(omega)
-    k = k_of_omega(omega, depth)
-    L = wind_speed**2 / G
-    F = 0.5 * PM_ALPHA * k**-3 * np.exp(-1.0 / (k * L) ** 2)
-    return F / group_velocity(k, depth)  # S(omega) = F(k) dk/domega
-
-
-def spectrum(params: SeaParams, omega):
-    if params.spectrum == "PIERSON_MOSKOWITZ":
-        return pierson_moskowitz(omega, params.wind_speed)
-    if params.spectrum == "JONSWAP":
-        return jonswap(omega, params.wind_speed, params.fetch, params.gamma, params.sigma)
-    return phillips(omega, params.wind_speed, params.depth)
-
-
-def spectral_hs(params: SeaParams, w_lo=None, w_hi=None, n=4096):
-    """Hs = 4 sqrt(m0) of the spectrum between two frequencies (the sea's band by default)."""
-    if w_lo is None or w_hi is None:
-        w_lo, w_hi = band(params)
-    w = np.geomspace(w_lo, w_hi, n)
-    m0 = trapezoid(spectrum(params, w), w)
-    return 4.0 * np.sqrt(m0)
 
 
 def band(params: SeaParams):
     """Angular-frequency band of the geometry: from the longest wavelength down to the
     shortest one the grid can hold (shorter waves would alias; the detail normal map
     carries them instead, as the paper argues)."""
-    k_lo = 2.0 * np.pi / params.max_wavelength
+    k_lo = 2.0 * np.pi / params.longest_wavelength
     k_hi = 2.0 * np.pi / params.shortest_geometry_wavelength
-    return float(omega_of_k(k_lo, params.depth)), float(omega_of_k(k_hi, params.depth))
+    return float(S.omega_of_k(k_lo, params.depth)), float(S.omega_of_k(k_hi, params.depth))
+
+
+def spectral_hs(params: SeaParams, w_lo=None, w_hi=None):
+    """Hs = 4 sqrt(m0) of the wind sea between two frequencies (the sea's band by default)."""
+    if w_lo is None or w_hi is None:
+        w_lo, w_hi = band(params)
+    return S.significant_height(S.variance(lambda w: S.spectrum(params, w), w_lo, w_hi))
+
+
+def band_share(params: SeaParams):
+    """The share of the wind sea's variance its geometry band holds (1 without wind)."""
+    if params.wind_speed <= 0:
+        return 1.0
+    return (spectral_hs(params) / S.significant_height(S.total_variance(params))) ** 2
+
+
+def band_warning(params: SeaParams, limit=0.9):
+    """What a band that leaves out more than 1 - ``limit`` of the wind sea's variance below its
+    longest wave says, or None (the waves shorter than the band are the detail map's, by design)."""
+    if params.wind_speed <= 0:
+        return None
+    total = S.total_variance(params)
+    below = S.variance(lambda w: S.spectrum(params, w), S.peak_frequency(params) / 50.0, band(params)[0])
+    if below <= (1.0 - limit) * total:
+        return None
+    return (
+        f"max_wavelength: waves longer than {params.longest_wavelength:g} m are left out, "
+        f"{below / total:.0%} of the spectrum's energy: raise it, or 0 for automatic"
+    )
 
 
 # --------------------------------------------------------------------------------------
@@ -178,29 +105,62 @@ def _direction_samples(rng, n, spreading, mean):
     return mean + np.interp(u, cdf, th)
 
 
-def make_waves(params: SeaParams) -> WaveSet:
-    """Draw the K components of a sea deterministically from its seed and spectrum.
-
-    The band [omega(2pi/max_wavelength), omega(2pi/min_wavelength)] is split into K bands of
-    equal log width; each component carries its band's energy (A = sqrt(2 int S)), a
-    frequency jittered inside the band, a direction from the spreading function and a
-    uniform phase. Tiling snaps the wave vector to the lattice 2pi(m, n)/size; looping
-    rounds omega to a multiple of 2pi/loop_period (both then move slightly off the
-    dispersion relation, by at most half a lattice step).
-    """
-    rng = np.random.default_rng(params.seed)
-    K = params.waves
-    w_lo, w_hi = band(params)
+def _components(rng, K, spectrum_fn, w_lo, w_hi, spreading, direction_deg, depth):
+    """K components of one spectrum over [w_lo, w_hi]: bands of equal log width, each carrying its
+    band's energy (A = sqrt(2 int S)), a frequency jittered inside the band, a direction from the
+    spreading function and a uniform phase."""
     edges = np.geomspace(w_lo, w_hi, K + 1)
     energy = np.empty(K)
     for i in range(K):  # K <= 256 bands, each a small quadrature: not a per-vertex loop
         w = np.linspace(edges[i], edges[i + 1], 33)
-        energy[i] = trapezoid(spectrum(params, w), w)
+        energy[i] = trapezoid(spectrum_fn(w), w)
     amplitude = np.sqrt(2.0 * np.maximum(energy, 0.0))
     omega = np.exp(np.log(edges[:-1]) + rng.random(K) * np.diff(np.log(edges)))
-    theta = _direction_samples(rng, K, params.spreading, np.radians(params.wind_direction))
+    theta = _direction_samples(rng, K, spreading, np.radians(direction_deg))
     phase = rng.uniform(0.0, 2.0 * np.pi, K)
-    k = k_of_omega(omega, params.depth)
+    return amplitude, omega, theta, phase, S.k_of_omega(omega, depth)
+
+
+def make_waves(params: SeaParams) -> WaveSet:
+    """Draw the wave components of a sea deterministically from its seed and spectra.
+
+    ``waves`` components span the wind sea's band [omega(2pi/longest), omega(2pi/shortest)], and
+    with a swell ``swell_waves`` more span SWELL_BAND about its peak (_components). In finite depth
+    the amplitudes are scaled, where needed, so that no crest-to-trough height (at most 2 sum A)
+    exceeds the breaking height 0.78 d. Tiling snaps the wave vector to the lattice 2pi(m, n)/size;
+    looping rounds omega to a multiple of 2pi/loop_period (both then move slightly off the
+    dispersion relation, by at most half a lattice step).
+    """
+    rng = np.random.default_rng(params.seed)
+    parts = [
+        _components(
+            rng,
+            params.waves,
+            lambda w: S.spectrum(params, w),
+            *band(params),
+            params.spreading,
+            params.wind_direction,
+            params.depth,
+        )
+    ]
+    if params.swell_height > 0:
+        wp = S.swell_peak(params)
+        parts.append(
+            _components(
+                rng,
+                params.swell_waves,
+                lambda w: S.swell_spectrum(params, w),
+                wp * S.SWELL_BAND[0],
+                wp * S.SWELL_BAND[1],
+                params.swell_spreading,
+                params.swell_direction,
+                params.depth,
+            )
+        )
+    amplitude, omega, theta, phase, k = (np.concatenate(c) for c in zip(*parts, strict=True))
+    highest = 2.0 * np.sum(amplitude)
+    if highest > S.BREAKING * params.depth:
+        amplitude = amplitude * (S.BREAKING * params.depth / highest)
     kx, ky = k * np.cos(theta), k * np.sin(theta)
     if params.tile:
         step = 2.0 * np.pi / params.size
@@ -208,7 +168,7 @@ def make_waves(params: SeaParams) -> WaveSet:
         zero = (m == 0) & (n == 0)
         m[zero] = np.sign(np.cos(theta[zero])) + (np.cos(theta[zero]) == 0)
         kx, ky = m * step, n * step
-        omega = omega_of_k(np.hypot(kx, ky), params.depth)
+        omega = S.omega_of_k(np.hypot(kx, ky), params.depth)
     if params.loop_period > 0:
         step = 2.0 * np.pi / params.loop_period
         omega = np.maximum(np.round(omega / step), 1.0) * step
@@ -379,13 +339,14 @@ def jacobian(f):
 JACOBIAN_FIELDS = ("jxx", "jyy", "jxy")
 
 
-def foam_grid(waves: WaveSet, xs, ys, t, params, dtype: DTypeLike = np.float64):
-    """Foam on a regular grid at time t, remembering breaking crests for ``params.foam_fade`` s
-    (the same formulas as the node tree: node_groups.waves.foam_*)."""
+def foam_grid(waves: WaveSet, xs, ys, t, params, threshold, dtype: DTypeLike = np.float64):
+    """Foam on a regular grid at time t where the Jacobian is below ``threshold`` (the sea's is
+    core.sea_state.foam_threshold), remembering breaking crests for ``params.foam_fade`` s (the
+    same formulas as the node tree: node_groups.waves.foam_*)."""
     wf = waves_formula
 
     def amount(j):
-        return wf.foam_amount(wf.jacobian(*j), params.foam_threshold, params.foam_softness)
+        return wf.foam_amount(wf.jacobian(*j), threshold, params.foam_softness)
 
     def terms(tk):
         j = evaluate_grid_interleaved(waves, xs, ys, tk, params.choppiness, JACOBIAN_FIELDS, dtype, planar=True)

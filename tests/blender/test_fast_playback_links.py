@@ -79,6 +79,7 @@ def test_a_preset_refreshes_the_preview_at_once(scene, fast_sea):
 
 def test_the_preview_shows_the_nodes_foam_without_choppiness(scene, fast_sea):
     fast_sea.seawater.choppiness = 0.0
+    fast_sea.seawater.foam_auto = False
     fast_sea.seawater.foam_threshold = 1.5  # above J = 1: foam everywhere, in the nodes too
     scene.frame_set(3)
     fast_sea.modifiers[0].show_viewport = True
@@ -89,6 +90,7 @@ def test_the_preview_shows_the_nodes_foam_without_choppiness(scene, fast_sea):
 
 
 def test_an_invalid_fast_sea_sets_its_error_once_and_the_frame_handler_skips_it(scene, fast_sea):
+    fast_sea.seawater.max_wavelength = 200.0  # a band of the artist's (an automatic one always fits)
     fast_sea.seawater.min_wavelength = 500.0  # above max_wavelength: the properties allow the pair
     error = fast_sea.seawater.error
     assert error.startswith("min_wavelength: expected")

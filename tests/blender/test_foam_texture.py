@@ -20,6 +20,7 @@ def _foam_scene():
         choppiness=2.5,
         wind_speed=14.0,
         seed=3,
+        foam_auto=False,
         foam_threshold=0.9,
         foam_softness=0.5,
     )

@@ -75,11 +75,12 @@ def test_foam_appears_exactly_where_the_jacobian_folds(scene):
     foam = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM)
     _pos, f = reference(params, 20)
     J = W.jacobian(f).ravel()
-    want = node_groups.waves.foam_amount(J, params.foam_threshold, params.foam_softness)
-    assert 0.001 < np.mean(params.foam_threshold > J) < 0.5
+    threshold = sea_object.foam_threshold(params)  # automatic: Monahan's whitecaps at 14 m/s
+    want = node_groups.waves.foam_amount(J, threshold, params.foam_softness)
+    assert 0.001 < np.mean(threshold > J) < 0.5
     assert np.max(np.abs(foam - want)) < 1e-3
-    clear = np.abs(J - params.foam_threshold) > 1e-3
-    assert np.array_equal((foam > 0)[clear], (params.foam_threshold > J)[clear])
+    clear = np.abs(J - threshold) > 1e-3
+    assert np.array_equal((foam > 0)[clear], (threshold > J)[clear])
 
 
 def test_lingering_foam_in_nodes_matches_numpy(scene, tmp_path):
@@ -95,16 +96,18 @@ def test_lingering_foam_in_nodes_matches_numpy(scene, tmp_path):
         seed=3,
         foam_fade=1.5,
         foam_history=5,
+        foam_auto=False,  # one threshold with and without the memory
     )
     obj = sea_object.create_sea(scene.collection, params)
     scene.frame_set(37)  # straight to the frame: no history is needed
     foam = sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM)
     xs = W.grid_coordinates(params.size, params.resolution)
     fps = scene.render.fps / scene.render.fps_base
-    want = W.foam_grid(W.as_stored(W.make_waves(params)), xs, xs, W.sim_time(params, 37 / fps), params)
+    threshold = sea_object.foam_threshold(params)
+    want = W.foam_grid(W.as_stored(W.make_waves(params)), xs, xs, W.sim_time(params, 37 / fps), params, threshold)
     assert np.max(np.abs(foam - want.ravel())) < 1e-3
     _pos, f = reference(params, 37)
-    now = node_groups.waves.foam_amount(W.jacobian(f).ravel(), params.foam_threshold, params.foam_softness)
+    now = node_groups.waves.foam_amount(W.jacobian(f).ravel(), threshold, params.foam_softness)
     assert np.all(foam >= now - 1e-4) and np.mean(foam > now + 0.05) > 0.01  # it lingers
     obj.seawater.foam_fade = 0.0  # no memory: back to the fold itself
     assert np.max(np.abs(sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM) - now)) < 1e-3
@@ -158,7 +161,7 @@ def test_two_seas_keep_independent_settings(scene):
 
 
 def test_a_bad_combination_is_reported_and_the_last_sea_kept(scene):
-    obj = add(scene, waves=8, resolution=16)
+    obj = add(scene, waves=8, resolution=16, max_wavelength=200.0)  # an automatic band always fits
     before = sea_object.evaluated_positions(obj)
     obj.seawater.min_wavelength = 500.0  # above max_wavelength
     assert obj.seawater.error.startswith("min_wavelength")

@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 
 from seawater_addon.core import normalmap as NM
-from seawater_addon.core import waves as W
-from seawater_addon.core.numerics import trapezoid
+from seawater_addon.core import spectra
 from seawater_addon.core.params import ParameterError, SeaParams
 
 
@@ -76,21 +75,21 @@ def test_bad_image_sizes_are_refused(size):
         NM.TexGenSphereNormalMap().image(size, 8)
 
 
-def detail(size=256, tile=20.0, k_min=2.0):
-    p = SeaParams(wind_speed=10.0)
-    return NM.detail_normal_map(size, tile, lambda w: W.spectrum(p, w), k_min, 0.0, p.spreading, 1, p.depth), p
+def detail(size=256, tile=20.0, k_min=2.0, spectrum="JONSWAP"):
+    p = SeaParams(wind_speed=10.0, spectrum=spectrum, depth=1000.0)
+    return NM.detail_normal_map(size, tile, lambda w: spectra.spectrum(p, w), k_min, 0.0, p.spreading, 1, p.depth), p
 
 
-def test_detail_map_slopes_have_the_spectrum_mean_square_slope():
-    img, p = detail()
+def test_detail_map_slopes_have_the_saturation_range_mean_square_slope():
+    # Far above the peak (here k >= 2/m at 10 m/s, the peak is at 0.07/m) a deep-water
+    # Pierson-Moskowitz sea is Phillips' saturation range F(k) = alpha/2 k^-3 (exp factor 0.9986),
+    # so the slopes of the waves between k1 and k2 have the variance int k^2 F dk = alpha/2 ln(k2/k1).
+    img, _ = detail(spectrum="PIERSON_MOSKOWITZ")
     n = NM.decode(img)
     sx, sy = -n[..., 0] / n[..., 2], -n[..., 1] / n[..., 2]
-    mss = np.mean(sx**2 + sy**2)
-    # mean square slope of the waves the map holds: int k^2 S(omega) domega over its band
-    k_hi = math.pi * 256 / 20.0
-    w = np.geomspace(W.omega_of_k(2.0, p.depth), W.omega_of_k(k_hi, p.depth), 4000)
-    expected = trapezoid(W.k_of_omega(w, p.depth) ** 2 * W.spectrum(p, w), w)
-    assert mss == pytest.approx(expected, rel=0.15)
+    k_hi = math.pi * 256 / 20.0  # the map's Nyquist: 40.2/m
+    expected = 8.1e-3 / 2.0 * math.log(k_hi / 2.0)  # 0.0122
+    assert np.mean(sx**2 + sy**2) == pytest.approx(expected, rel=0.1)
 
 
 def test_detail_map_tiles_seamlessly():

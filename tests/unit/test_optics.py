@@ -106,3 +106,20 @@ def test_formulas_evaluate_on_arrays():
     L = np.broadcast_to(O.normalize(np.array([0.3, 0.2, 1.0])), (100, 3))
     spec, _F, _D, _G = O.cook_torrance(N, V, L, 0.2, 1.0, WATER, 1.0, 1.0)
     assert spec.shape == (100,) and np.all(np.isfinite(spec)) and np.all(spec >= 0)
+
+
+def test_a_normal_that_would_reflect_below_the_surface_is_bent_just_enough():
+    # Cycles' rule: the mirror direction of the view stays at least min(0.9 V.Ng, 0.01) above the
+    # surface. A view 80 degrees from the zenith and a normal tilted 10 degrees away from it would
+    # reflect into the water (R.Ng = -0.17); bent in the plane of N and Ng, R.Ng is exactly 0.01.
+    optics = node_groups.optics
+    ng = np.array([0.0, 0.0, 1.0])
+    v = np.array([np.sin(np.radians(80)), 0.0, np.cos(np.radians(80))])
+    for tilt, bent in ((-10.0, True), (5.0, False)):
+        n = np.array([np.sin(np.radians(tilt)), 0.0, np.cos(np.radians(tilt))])
+        got = optics.valid_reflection_normal(ng, v, n)
+        r = 2 * np.dot(got, v) * got - v
+        if bent:
+            assert np.dot(r, ng) == pytest.approx(0.01, abs=1e-6) and abs(got[1]) < 1e-12
+        else:
+            assert got == pytest.approx(n)  # a normal that already works is left alone

@@ -4,6 +4,8 @@ from dataclasses import asdict
 
 import pytest
 
+from seawater_addon.core import spectra
+from seawater_addon.core import waves as W
 from seawater_addon.core.params import ParameterError, SeaParams
 from seawater_addon.core.presets import LAYOUT, PRESETS, preset_sea
 
@@ -46,4 +48,17 @@ def test_a_preset_fixes_a_sea_in_an_error_state():
     with pytest.raises(ParameterError, match="min_wavelength"):
         SeaParams(**broken)
     fixed = apply("moderate", start=broken)
-    assert (fixed["min_wavelength"], fixed["max_wavelength"]) == (SeaParams().min_wavelength, 150.0)
+    assert (fixed["min_wavelength"], fixed["max_wavelength"]) == (SeaParams().min_wavelength, 0.0)
+
+
+@pytest.mark.parametrize("name", [n for n, p in PRESETS.items() if p["sea"]])
+def test_each_sea_preset_says_what_it_is(name):
+    # Its state table against the spectra (Hs, Tp), the WMO code of that Hs (code 3700) and the
+    # Beaufort number its description names (WMO wind scale, U10). The mesh measures Hs too
+    # (tests/blender/test_sea_states_mesh.py).
+    sea = preset_sea(name, SeaParams().__dict__)
+    state = PRESETS[name]["state"]
+    assert W.make_waves(sea).significant_height() == pytest.approx(state["hs"], rel=0.03)
+    assert spectra.peak_period(sea) == pytest.approx(state["tp"], rel=0.05)
+    assert spectra.wmo_sea_state(state["hs"])[0] == state["wmo"]
+    assert f"Beaufort {spectra.beaufort(sea.wind_speed)}" in PRESETS[name]["description"]

@@ -36,7 +36,7 @@ def test_defaults_fill_missing_sections():
         ({"sun": {"angle": float("inf")}}, "f.toml: [sun] angle: expected a number"),
         ({"shading": {"ior": 0.5}}, "f.toml: [shading] ior: expected a number >= 1"),
         ({"shading": {"water_color": [0.1, -0.2, 0.3]}}, "f.toml: [shading] water_color: expected non-negative"),
-        ({"shading": {"roughness": 0.0}}, "f.toml: [shading] roughness: expected a number > 0"),
+        ({"shading": {"roughness": -0.1}}, "f.toml: [shading] roughness: expected a number >= 0"),
         ({"sea": 3}, "f.toml: [sea]: expected a table, got int"),
         ({"lights": {}}, "f.toml: lights: unknown key"),
         ({"render": {"frame_start": 5, "frame_end": 2}}, "f.toml: [render] frame_end: expected >= frame_start"),
@@ -98,3 +98,12 @@ def test_water_absorption_is_pure_water_plus_organic_matter():
     a = {k: P.PRESETS[k]["shading"]["absorption"] for k in ("clear_ocean", "tropical_shallows", "coastal")}
     assert a["clear_ocean"][2] < a["tropical_shallows"][2] < a["coastal"][2]  # blue dims as the water turns
     assert all(v[0] > v[1] for v in a.values())  # red always goes first
+
+
+def test_a_band_that_drops_the_spectrum_s_energy_is_a_warning_naming_the_file(tmp_path):
+    path = tmp_path / "gale.toml"
+    path.write_text('[sea]\nspectrum = "PIERSON_MOSKOWITZ"\nwind_speed = 20.0\nmax_wavelength = 200.0\n')
+    (warning,) = load_scene(path).warnings()
+    assert warning.startswith(f"{path}: [sea] max_wavelength: waves longer than 200 m are left out")
+    path.write_text('[sea]\nspectrum = "PIERSON_MOSKOWITZ"\nwind_speed = 20.0\n')  # automatic
+    assert load_scene(path).warnings() == []

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from seawater_addon.core import spectra as S
 from seawater_addon.core import waves as W
 from seawater_addon.core.params import GRID_RESOLUTION_MAX, ParameterError, SeaParams, check_grid_fits
 
@@ -43,46 +44,28 @@ def test_crest_moves_at_the_phase_speed(wavelength, depth, expected_speed):
     dt = 0.5
     speed = (crest_position(waves, dt, wavelength) - crest_position(waves, 0.0, wavelength)) / dt
     assert speed == pytest.approx(expected_speed, rel=0.01)
-    assert W.phase_speed(2 * np.pi / wavelength, depth) == pytest.approx(expected_speed, rel=1e-3)
+    assert S.phase_speed(2 * np.pi / wavelength, depth) == pytest.approx(expected_speed, rel=1e-3)
 
 
 def test_dispersion_inverts_in_deep_and_shallow_water():
     k = np.array([1e-3, 0.05, 0.5, 5.0])
     for depth in (2.0, 50.0, 4000.0):
-        assert np.allclose(W.k_of_omega(W.omega_of_k(k, depth), depth), k, rtol=1e-9)
-    assert W.omega_of_k(1.0, 1e5) == pytest.approx(np.sqrt(G))  # deep: omega^2 = g k
-    assert W.omega_of_k(1e-3, 1.0) == pytest.approx(1e-3 * np.sqrt(G * 1.0), rel=1e-6)  # shallow: k sqrt(g d)
+        assert np.allclose(S.k_of_omega(S.omega_of_k(k, depth), depth), k, rtol=1e-9)
+    assert S.omega_of_k(1.0, 1e5) == pytest.approx(np.sqrt(G))  # deep: omega^2 = g k
+    assert S.omega_of_k(1e-3, 1.0) == pytest.approx(1e-3 * np.sqrt(G * 1.0), rel=1e-6)  # shallow: k sqrt(g d)
 
 
-def test_pierson_moskowitz_significant_height_is_0_21_u2_over_g():
-    # Pierson & Moskowitz (1964): a fully developed sea has Hs = 0.21 U19.5^2 / g.
-    for u in (5.0, 10.0, 15.0):
-        p = SeaParams(
-            spectrum="PIERSON_MOSKOWITZ",
-            wind_speed=u,
-            waves=64,
-            min_wavelength=0.5,
-            max_wavelength=5000.0,
-            size=200.0,
-            resolution=2048,
-        )
-        hs = W.make_waves(p).significant_height()
-        assert hs == pytest.approx(0.21 * u * u / G, rel=0.02)
-
-
-@pytest.mark.parametrize("spectrum", ["PIERSON_MOSKOWITZ", "JONSWAP", "PHILLIPS"])
-def test_wave_set_carries_the_spectrum_energy(spectrum):
-    # Hs = 4 sqrt(m0): the components' variance sum(A^2/2) equals the band integral of S.
-    p = SeaParams(
-        spectrum=spectrum,
-        wind_speed=9.0,
-        waves=16,
-        min_wavelength=2.0,
-        max_wavelength=300.0,
-        size=400.0,
-        resolution=512,
-    )
-    assert W.make_waves(p).significant_height() == pytest.approx(W.spectral_hs(p), rel=0.01)
+@pytest.mark.parametrize("waves", [8, 16, 64])
+def test_wave_set_carries_the_band_variance_of_the_closed_form(waves):
+    # Pierson-Moskowitz integrates in closed form: int_a^b S = alpha g^2 / (4 beta w0^4)
+    # [exp(-beta (w0/w)^4)]_a^b, w0 = g / U19.5. In deep water (the TMA factor is 1 above
+    # 2 sqrt(g/d) = 0.06 rad/s here) the components' variance sum A^2/2 must equal it.
+    p = SeaParams(spectrum="PIERSON_MOSKOWITZ", wind_speed=9.0, waves=waves, depth=1e4, max_wavelength=300.0)
+    a, b = (np.sqrt(G * 2 * np.pi / lam) for lam in (300.0, p.shortest_geometry_wavelength))
+    w0 = G / (9.0 * S.wind_at(1.0, 19.5))
+    alpha, beta = 8.1e-3, 0.74
+    m0 = alpha * G**2 / (4 * beta * w0**4) * (np.exp(-beta * (w0 / b) ** 4) - np.exp(-beta * (w0 / a) ** 4))
+    assert W.make_waves(p).significant_height() == pytest.approx(4 * np.sqrt(m0), rel=0.005)
 
 
 def test_waves_shorter_than_the_grid_can_hold_are_left_out():
@@ -96,13 +79,13 @@ def test_waves_shorter_than_the_grid_can_hold_are_left_out():
 
 def test_jonswap_peak_is_sharper_than_pierson_moskowitz():
     w = np.linspace(0.2, 3.0, 2000)
-    pm = W.pierson_moskowitz(w, 10.0)
-    js1 = W.jonswap(w, 10.0, 1e5, gamma=1.0)
-    js = W.jonswap(w, 10.0, 1e5, gamma=3.3)
+    pm = S.pierson_moskowitz(w, 10.0)
+    js1 = S.jonswap(w, 10.0, 1e5, gamma=1.0)
+    js = S.jonswap(w, 10.0, 1e5, gamma=3.3)
     wp = 22.0 * (G * G / (10.0 * 1e5)) ** (1 / 3)
     assert w[np.argmax(js)] == pytest.approx(wp, rel=0.01)
     assert js.max() / js1.max() == pytest.approx(3.3, rel=0.02)  # gamma multiplies the peak
-    assert W.jonswap(w, 0.0, 1e5).max() == 0.0 and pm.max() > 0
+    assert S.jonswap(w, 0.0, 1e5).max() == 0.0 and pm.max() > 0
 
 
 def test_waves_are_deterministic_from_the_seed():
@@ -234,20 +217,28 @@ def test_geometry_and_detail_map_meet_without_a_gap():
 
 def _breaking_sea(**kw):
     p = SeaParams(
-        extent="PATCH", size=60.0, resolution=48, waves=16, wind_speed=14.0, choppiness=2.5, foam_threshold=0.6, **kw
+        extent="PATCH",
+        size=60.0,
+        resolution=48,
+        waves=16,
+        wind_speed=14.0,
+        choppiness=2.5,
+        foam_auto=False,
+        foam_threshold=0.6,
+        **kw,
     )
     return p, W.as_stored(W.make_waves(p)), W.grid_coordinates(p.size, p.resolution)
 
 
 def _amount(waves, xs, t, p):
-    return W.foam_grid(waves, xs, xs, t, SeaParams(**{**p.__dict__, "foam_fade": 0.0}))
+    return W.foam_grid(waves, xs, xs, t, SeaParams(**{**p.__dict__, "foam_fade": 0.0}), p.foam_threshold)
 
 
 def test_foam_without_fade_is_where_the_surface_folds_now():
     p, waves, xs = _breaking_sea(foam_fade=0.0)
     f = W.evaluate_grid(waves, xs, xs, 3.0, p.choppiness)
     J = W.jacobian(f)
-    foam = W.foam_grid(waves, xs, xs, 3.0, p)
+    foam = W.foam_grid(waves, xs, xs, 3.0, p, p.foam_threshold)
     assert 0.02 < (foam > 0).mean() < 0.6  # the test sea does break, in places
     assert np.array_equal(foam > 0, p.foam_threshold > J)
     assert np.allclose(foam[p.foam_threshold - p.foam_softness >= J], 1.0)
@@ -261,7 +252,7 @@ def test_remembered_foam_equals_a_frame_by_frame_bake():
     frames = np.arange(40, 101)
     baked = W.foam_stateful([_amount(waves, xs, n / fps, p) for n in frames], 1 / fps, fade)
     for n, bake in zip(frames[-3:], baked[-3:], strict=True):
-        live = W.foam_grid(waves, xs, xs, n / fps, p)
+        live = W.foam_grid(waves, xs, xs, n / fps, p, p.foam_threshold)
         assert np.all(live <= bake + 1e-9)  # the window sees a subset of the bake's past
         assert np.max(bake - live) <= np.exp(-3.0) + 1e-9
         now = _amount(waves, xs, n / fps, p)
@@ -274,23 +265,6 @@ def test_foam_fades_with_the_e_folding_time():
     p, waves, xs = _breaking_sea(foam_fade=fade, foam_history=history)
     t = 5.0
     then = _amount(waves, xs, t - 2.0, p)
-    live = W.foam_grid(waves, xs, xs, t, p)
+    live = W.foam_grid(waves, xs, xs, t, p, p.foam_threshold)
     assert np.all(live >= then * np.exp(-2.0) - 1e-9)
     assert np.all(live <= 1.0)
-
-
-def test_the_storm_scene_has_the_whitecap_coverage_of_its_wind():
-    """Monahan & O'Muircheartaigh (1980), J. Phys. Oceanogr. 10: whitecap fraction
-    W = 3.84e-6 U^3.41 (U the 10 m wind in m/s): 8.8% at the storm's 19 m/s. The scene's foam
-    threshold is set to give that; the mean foam over the sea must stay within 25% of it."""
-    from pathlib import Path
-
-    from seawater_addon.core.scene_file import load_scene
-
-    p = load_scene(Path(__file__).parents[2] / "sample_scenes" / "storm.toml").sea
-    want = 3.84e-6 * p.wind_speed**3.41
-    ws = W.as_stored(W.make_waves(p))
-    xs = W.grid_coordinates(p.size, 320)  # every other vertex: the same waves, a quarter of the work
-    for t in (1 / 24, 7.0):
-        got = float(W.foam_grid(ws, xs, xs, t, p, np.float32).mean())
-        assert got == pytest.approx(want, rel=0.25), (t, got, want)

@@ -43,7 +43,7 @@ def configure(
     if resolution is not None:
         scene.render.resolution_x, scene.render.resolution_y = resolution
         scene.render.resolution_percentage = 100
-        # A horizon sea sizes its triangles in pixels of this render: refit its pixel angle.
+        # Seas size their triangles (horizon) and detail-map footprint in pixels of this render.
         camera_follow.follow(scene, None)
     if engine == "EEVEE":
         scene.eevee.taa_render_samples = samples

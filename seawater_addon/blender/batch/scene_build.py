@@ -67,6 +67,8 @@ def _fill(scene, spec: SceneSpec):
     scene.world = _world(spec)
 
     sea = None
+    for warning in spec.warnings():
+        print(f"seawater: warning: {warning}", file=sys.stderr)
     if spec.sea_enabled:
         mat = shading.sea_material(spec.sea, spec.shading, name=spec.name + " Sea", scene=scene)
         sea = sea_object.create_sea(scene.collection, spec.sea, name=spec.name + " Sea", material=mat)

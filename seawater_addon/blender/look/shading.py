@@ -10,7 +10,7 @@ import math
 import bpy
 import numpy as np
 
-from ...core import detail_layers, normalmap
+from ...core import detail_layers, normalmap, sea_state, spectra
 from ...core import waves as W
 from ...core.params import SHADING_SPECS, SeaParams, defaults
 from ...node_library import node_groups
@@ -105,6 +105,8 @@ def apply_shading(material, shading: dict, only=None):
     nmap = material.node_tree.nodes.get("Detail Normal Map")
     if nmap is not None and (only is None or "normal_map_strength" in only):
         nmap.inputs["Strength"].default_value = shading["normal_map_strength"]
+        if SLOPES in material:
+            _apply_slopes(material)
 
 
 def detail_image(sea: SeaParams, shading: dict, name=DETAIL_IMAGE):
@@ -113,7 +115,7 @@ def detail_image(sea: SeaParams, shading: dict, name=DETAIL_IMAGE):
     pixels = normalmap.detail_normal_map(
         shading["detail_size"],
         shading["detail_tile"],
-        lambda w: W.spectrum(sea, w),
+        lambda w: spectra.spectrum(sea, w),
         k_min,
         math.radians(sea.wind_direction),
         sea.spreading,
@@ -128,6 +130,9 @@ def detail_image(sea: SeaParams, shading: dict, name=DETAIL_IMAGE):
 MAP_KEY = "seawater_map_key"  # on a detail map: what its pixels were made from
 DETAIL_TILE, DETAIL_SIZE = "seawater_detail_tile", "seawater_detail_size"  # on a sea material
 FRAME_RATE = "seawater_frame_rate"  # on a sea material: the rate its detail scroll was derived for
+SLOPES = "seawater_slopes"  # on a sea material: (Cox-Munk total, geometry, map band) mean-square slopes
+DETAIL_GAIN = "SeaWater Detail Gain"  # the Value node scaling the detail map's slopes
+FLAT_NORMAL = (0.5, 0.5, 1.0)  # the up normal (0, 0, 1) encoded as a colour
 
 
 def derive_material(material, sea: SeaParams, scene):
@@ -154,7 +159,50 @@ def derive_material(material, sea: SeaParams, scene):
         for axis, rate in enumerate(layer.uv_per_second):
             _time_driver(loc, axis, -rate, sea, scene)
     nt.nodes[FOAM_TEXTURE].inputs["Scale"].default_value = sea.size / FOAM_TEXTURE_SIZE
+    s = sea_state.slopes(sea, W.make_waves_cached(sea), tile, size)
+    material[SLOPES] = (s.total, s.geometry, s.map_band)
+    _apply_slopes(material)
     material[FRAME_RATE] = frame_rate(scene)
+
+
+def upgrade_detail_lost(nt):
+    """Materials made before every sea had a "detail lost": materials from before the horizon sea
+    get the attribute (so their map fades with distance as new ones do); those that scaled the
+    map's UVs by 1 - lost hold them only where all of the map is lost, as new ones do."""
+    group = nt.nodes[GROUP_NODE]
+    if not group.inputs["Detail Lost"].is_linked:
+        lost = new_node(nt, "ShaderNodeAttribute")
+        lost.attribute_name = node_groups.sea.ATTR_DETAIL_LOST
+        lost.location = (-1100, 0)
+        _link(nt, lost.outputs["Fac"], group.inputs["Detail Lost"])
+    for link in list(nt.links):
+        source, node = link.from_node, link.to_node
+        if (
+            source.bl_idname == "ShaderNodeAttribute"
+            and source.attribute_name == node_groups.sea.ATTR_DETAIL_LOST
+            and node.bl_idname == "ShaderNodeMath"
+            and node.operation == "SUBTRACT"
+        ):
+            nt.links.remove(link)
+            node.operation = "LESS_THAN"
+            nt.links.new(source.outputs["Fac"], node.inputs[0])
+            node.inputs[1].default_value = 0.999
+
+
+def _apply_slopes(material):
+    """Share the sea's slopes (material[SLOPES]) among the detail map, at the artist's strength,
+    and the automatic roughness (core.sea_state.split_slopes)."""
+    nt = material.node_tree
+    gain, group = nt.nodes.get(DETAIL_GAIN), nt.nodes[GROUP_NODE]
+    strength = nt.nodes["Detail Normal Map"].inputs["Strength"].default_value
+    if gain is None:  # a material made before the gain: its averaged layers draw half the variance
+        strength /= math.sqrt(len(detail_layers.LAYERS))
+    total, geometry, band = material[SLOPES]
+    s = sea_state.split_slopes(total, geometry, band, strength)
+    if gain is not None:
+        gain.outputs["Value"].default_value = s.map_gain
+    group.inputs["Auto Slope Variance"].default_value = s.beckmann
+    group.inputs["Detail Slope Variance"].default_value = s.map
 
 
 def _link(nt, a, b):
@@ -243,11 +291,11 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     detail_lost.attribute_name = node_groups.sea.ATTR_DETAIL_LOST
     detail_lost.location = (-1100, 0)
     _link(nt, detail_lost.outputs["Fac"], group.inputs["Detail Lost"])
-    keep = new_node(nt, "ShaderNodeMath")
-    keep.operation = "SUBTRACT"
-    keep.inputs[0].default_value = 1.0
+    keep = new_node(nt, "ShaderNodeMath")  # 1 while any of the map is drawn, then 0
+    keep.operation = "LESS_THAN"
+    keep.inputs[1].default_value = 0.999
     keep.location = (-950, 0)
-    _link(nt, detail_lost.outputs["Fac"], keep.inputs[1])
+    _link(nt, detail_lost.outputs["Fac"], keep.inputs[0])
     held = new_node(nt, "ShaderNodeVectorMath")
     held.operation = "SCALE"
     held.location = (-900, 100)
@@ -270,12 +318,28 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
         tex.location = (-450, 300 - 300 * i)
         _link(nt, mapping.outputs["Vector"], tex.inputs["Vector"])
         _link(nt, tex.outputs["Color"], input_socket(mix, "A_Color" if i == 0 else "B_Color"))
+    # The averaged layers' slopes scaled by the sea state's gain (core.sea_state.Slopes.map_gain):
+    # colour = flat + (colour - flat) * gain, flat = (0.5, 0.5, 1) the encoded up normal.
+    offset = new_node(nt, "ShaderNodeVectorMath")
+    offset.operation = "SUBTRACT"
+    offset.location = (-100, 250)
+    _link(nt, output_socket(mix, "Result_Color"), offset.inputs[0])
+    offset.inputs[1].default_value = FLAT_NORMAL
+    gain = new_node(nt, "ShaderNodeValue")
+    gain.name = gain.label = DETAIL_GAIN
+    gain.location = (-100, 100)
+    scaled = new_node(nt, "ShaderNodeVectorMath")
+    scaled.operation = "MULTIPLY_ADD"
+    scaled.location = (-50, 200)
+    _link(nt, offset.outputs["Vector"], scaled.inputs[0])
+    _link(nt, gain.outputs["Value"], scaled.inputs[1])
+    scaled.inputs[2].default_value = FLAT_NORMAL
     nmap = new_node(nt, "ShaderNodeNormalMap")
     nmap.name = "Detail Normal Map"
     nmap.space = "TANGENT"
     nmap.uv_map = node_groups.sea.UV_MAP
     nmap.location = (50, 200)
-    _link(nt, output_socket(mix, "Result_Color"), nmap.inputs["Color"])
+    _link(nt, scaled.outputs["Vector"], nmap.inputs["Color"])
     _link(nt, nmap.outputs["Normal"], group.inputs["Normal"])
 
     derive_material(mat, sea, scene or bpy.context.scene)

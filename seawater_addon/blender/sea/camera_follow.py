@@ -78,9 +78,10 @@ def fit_default_clip(obj, scene) -> float | None:
 
 
 def follow(scene, depsgraph):
-    """After an edit of a camera or of the render size: the horizon seas' pixel angles follow."""
+    """After an edit of a camera or of the render size: the seas' pixel angles follow (a horizon
+    sea's triangles and every sea's detail-map footprint are sized in pixels)."""
     if depsgraph is not None and not (depsgraph.id_type_updated("CAMERA") or depsgraph.id_type_updated("SCENE")):
         return
     for obj in scene.objects:
-        if sea_object.is_sea(obj) and obj.seawater.extent == "HORIZON" and not obj.seawater.error:
+        if sea_object.is_sea(obj) and not obj.seawater.error:
             update_inputs(obj, scene)

@@ -36,8 +36,11 @@ def update_sea(obj, scene=None) -> bool:
             sea_object.set_params(linked, params)
             sea_object.set_modifier_inputs(linked, params)
         material = obj.active_material
+        if shading.surface_node(material) is not None:
+            shading.upgrade_detail_lost(material.node_tree)
         if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
             shading.derive_material(material, params, scene)
+            sea_object.set_map_band(obj, material)
         s.error = ""
         if s.playback == "NUMPY":
             fast_playback.update(obj, scene)
@@ -54,10 +57,12 @@ def on_load(_filepath=None):
     # A load handler must not raise (Blender would print a traceback and go on half-done):
     # the failure is reported on stderr, the file stays as it was saved.
     try:
-        patches = migrate.seas_before_extent()
+        patches, manual_foam = migrate.seas_before_extent(), migrate.seas_before_foam_auto()
         if migrate.migrate():
             for obj in patches:
                 sea_object.set_extent(obj, "PATCH")
+            for obj in manual_foam:
+                sea_object.set_manual_foam(obj)
             for obj in bpy.data.objects:
                 if sea_object.is_sea(obj):
                     update_sea(obj)

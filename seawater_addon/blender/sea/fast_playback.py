@@ -147,6 +147,7 @@ def update(obj, scene):
         enable(obj)
         return
     waves = W.as_stored(W.make_waves_cached(params))
+    threshold = sea_object.foam_threshold(params)
     xs = W.grid_coordinates(params.size, n)
     t = W.sim_time(params, sea_object.scene_seconds(scene))
     me = prev.data
@@ -157,13 +158,13 @@ def update(obj, scene):
         pos = W.evaluate_grid_interleaved(waves, xs, xs, t, params.choppiness, ("dx", "dy", "height"), np.float32)
         np.add(pos, _rest(params.size, n), out=pos)
         if shows_foam(obj):
-            foam = W.foam_grid(waves, xs, xs, t, params, np.float32)
+            foam = W.foam_grid(waves, xs, xs, t, params, threshold, np.float32)
             me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", foam.astype(np.float32).ravel())
     else:  # the paper's pure height field: one field, a sixth of the work
         pos = _rest(params.size, n).copy()
         pos[:, :, 2] = W.evaluate_grid_interleaved(waves, xs, xs, t, 0.0, ("height",), np.float32)[:, :, 0]
         if shows_foam(obj):  # no fold without choppiness: J = 1 everywhere, as the nodes have it
-            flat = node_groups.waves.foam_amount(1.0, params.foam_threshold, params.foam_softness)
+            flat = node_groups.waves.foam_amount(1.0, threshold, params.foam_softness)
             me.attributes[node_groups.sea.ATTR_FOAM].data.foreach_set("value", np.full(n * n, flat, np.float32))
     me.attributes["position"].data.foreach_set("vector", pos.ravel())
     me.attributes[node_groups.sea.ATTR_HEIGHT].data.foreach_set("value", np.ascontiguousarray(pos[:, :, 2]).ravel())

@@ -56,12 +56,11 @@ def merge_duplicates():
     return removed
 
 
-def seas_before_extent():
-    """Seas of a file saved before seas had an extent (sea group version < 4): they were patches,
-    and stay patches (their settings read the new default, a horizon sea, otherwise)."""
+def seas_before(version):
+    """Seas of a file whose sea node group is older than ``version`` (read before migrate() stamps it)."""
     key = node_groups.groups.VERSION_KEY
     tree = node_groups.groups.local_tree(node_groups.sea.NAME)
-    if tree is None or tree.get(key, 0) >= 4:
+    if tree is None or tree.get(key, 0) >= version:
         return []
     return [
         o
@@ -70,3 +69,15 @@ def seas_before_extent():
         and o.seawater.is_sea  # pyright: ignore[reportAttributeAccessIssue]  registered by props
         and any(getattr(m, "node_group", None) == tree for m in o.modifiers)
     ]
+
+
+def seas_before_extent():
+    """Seas of a file saved before seas had an extent (sea group version < 4): they were patches,
+    and stay patches (their settings read the new default, a horizon sea, otherwise)."""
+    return seas_before(4)
+
+
+def seas_before_foam_auto():
+    """Seas saved before the foam threshold could be automatic (sea group version < 6): they keep
+    the threshold they were saved with."""
+    return seas_before(6)

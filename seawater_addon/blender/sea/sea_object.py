@@ -12,10 +12,12 @@ from typing import cast
 import bpy
 import numpy as np
 
+from ...core import sea_state
 from ...core import waves as W
 from ...core.params import SEA_SPECS, ParameterError, SeaParams, check_grid_fits
 from ...node_library import node_groups
 from .. import compat
+from ..look import shading
 from . import migrate
 
 sea_group = node_groups.sea
@@ -29,7 +31,6 @@ _INPUTS = {
     "Time Scale": "time_scale",
     "Time Offset": "time_offset",
     "Loop Period": "loop_period",
-    "Foam Threshold": "foam_threshold",
     "Foam Softness": "foam_softness",
     "Foam Fade": "foam_fade",
     "Foam History": "foam_history",
@@ -87,8 +88,13 @@ def write_wave_table(mesh, waves: W.WaveSet):
 def apply_params(obj, params: SeaParams):
     """Push validated settings into the object's wave table and modifier."""
     check_grid_fits(params.resolution, params.resolution)
-    write_wave_table(obj.data, W.make_waves(params))
+    write_wave_table(obj.data, W.make_waves_cached(params))
     set_modifier_inputs(obj, params)
+
+
+def foam_threshold(params: SeaParams) -> float:
+    """The Jacobian threshold of the sea's foam (automatic or the artist's), for nodes and preview alike."""
+    return sea_state.foam_threshold(params, W.make_waves_cached(params))
 
 
 def set_modifier_inputs(obj, params: SeaParams):
@@ -96,6 +102,10 @@ def set_modifier_inputs(obj, params: SeaParams):
     tree = mod.node_group
     for socket, field in _INPUTS.items():
         compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, socket), getattr(params, field))
+    threshold = foam_threshold(params)
+    compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, "Foam Threshold"), threshold)
+    longest = params.shortest_geometry_wavelength  # the detail map starts where the geometry stops
+    compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, "Map Longest"), longest)
     extent = node_groups.sea.EXTENTS.index(params.extent)
     compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, "Extent"), extent)
     obj.update_tag()
@@ -129,25 +139,46 @@ def set_params(obj, params: SeaParams):
         s.suspend_updates = False
 
 
-def set_extent(obj, extent):
-    """Change only the extent setting, without an update (a migration re-derives afterwards)."""
+def _set_quietly(obj, **values):
+    """Change settings without an update (a migration re-derives afterwards)."""
     s = obj.seawater
     s.suspend_updates = True
     try:
-        s.extent = extent
+        for name, value in values.items():
+            setattr(s, name, value)
     finally:
         s.suspend_updates = False
+
+
+def set_extent(obj, extent):
+    _set_quietly(obj, extent=extent)
+
+
+def set_manual_foam(obj):
+    """A sea saved with a hand-set foam threshold keeps it."""
+    _set_quietly(obj, foam_auto=False)
 
 
 def set_material(obj, material):
     """The sea's material, carried by the modifier (the generated grid has no slots)."""
     mod = sea_modifier(obj)
     compat.set_modifier_input(mod, node_groups.groups.socket_identifier(mod.node_group, "Material"), material)
+    set_map_band(obj, material)
     if not obj.data.materials:
         obj.data.materials.append(material)  # so the material panel and active_material show it
     else:
         obj.data.materials[0] = material
     obj.update_tag()
+
+
+def set_map_band(obj, material):
+    """The shortest wave of the material's detail map (its pixel Nyquist), for the sea's "detail
+    lost" (node_groups.lod.map_lost); materials that are not sea materials leave it as it is."""
+    if material is None or shading.DETAIL_TILE not in material:
+        return
+    mod = sea_modifier(obj)
+    shortest = 2.0 * material[shading.DETAIL_TILE] / material[shading.DETAIL_SIZE]
+    compat.set_modifier_input(mod, node_groups.groups.socket_identifier(mod.node_group, "Map Shortest"), shortest)
 
 
 def modifier_material(obj):
@@ -191,7 +222,8 @@ def create_sea(collection, params: SeaParams, name: str = "Sea", material=None):
         # texture), not as a shadow: a refractive surface would block every shadow ray.
         obj.visible_shadow = False
         set_params(obj, params)
-        apply_params(obj, params)
+        # From the settings as stored (float32): a fresh sea is bit for bit an edited one.
+        apply_params(obj, params_of(obj))
         if material is not None:
             set_material(obj, material)
     except Exception:

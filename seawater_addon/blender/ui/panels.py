@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import bpy
 
-from ...core.params import SEA_SPECS
+from ...core.params import SEA_SPECS, ParameterError
+from ...core.waves import band_warning
 from ..look import shading
 from ..sea import camera_follow, sea_bake, sea_object, sun_link
 
@@ -46,8 +47,11 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
         row.operator("seawater.add_sea_preset", text="", icon="ADD")
         row.operator("seawater.add_sea_preset", text="", icon="REMOVE").remove_active = True  # the one last picked
         layout.prop(s, "playback")
+        notes = _automatic_notes(context.active_object)
         for spec in SEA_SPECS:
             layout.prop(s, spec.name)
+            for note, icon in notes.get(spec.name, ()):
+                layout.label(text=note, icon=icon)
             if spec.name == "extent" and s.extent == "HORIZON":
                 layout.prop(s, "camera")
                 short = camera_follow.clip_shortfall(context.active_object, context.scene)
@@ -68,6 +72,25 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
             row.operator("seawater.free_bake", text="", icon="TRASH")
             if sea_bake.is_stale(obj):
                 layout.label(text="Settings changed since the bake: bake again or free it", icon="ERROR")
+
+
+def _automatic_notes(obj):
+    """Per setting, what the sea state made of it and what it warns about: (text, icon) lines.
+    Empty for a sea whose settings do not validate (its error shows instead)."""
+    try:
+        params = sea_object.params_of(obj)
+    except ParameterError:
+        return {}
+    notes = {}
+    if params.max_wavelength == 0:
+        notes["max_wavelength"] = [(f"Automatic: {params.longest_wavelength:.0f} m", "INFO")]
+    band = band_warning(params)
+    if band is not None:
+        notes.setdefault("max_wavelength", []).append((band, "ERROR"))
+    if params.foam_auto:
+        threshold = sea_object.foam_threshold(params)
+        notes["foam_auto"] = [(f"Foam where the Jacobian is below {threshold:.2f}", "INFO")]
+    return notes
 
 
 class SEAWATER_PT_normal_map(_SeaWaterPanel, bpy.types.Panel):
@@ -104,6 +127,9 @@ class SEAWATER_PT_shading(_SeaWaterPanel, bpy.types.Panel):
             return
         for name in shading.PANEL_INPUTS:
             layout.prop(node.inputs[name], "default_value", text=name)
+            if name == "Roughness" and node.inputs[name].default_value == 0 and "Auto Slope Variance" in node.inputs:
+                m = node.inputs["Auto Slope Variance"].default_value ** 0.5
+                layout.label(text=f"Automatic: m = {m:.3f} (Cox and Munk's slopes for the wind)", icon="INFO")
 
 
 class SEAWATER_PT_lighting(_SeaWaterPanel, bpy.types.Panel):
