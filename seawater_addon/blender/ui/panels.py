@@ -87,7 +87,9 @@ def _automatic_notes(obj):
     band = band_warning(params)
     if band is not None:
         notes.setdefault("max_wavelength", []).append((band, "ERROR"))
-    if params.foam_auto:
+    if params.foam_auto and params.choppiness == 0:
+        notes["foam_auto"] = [("No foam without Choppiness: the surface never folds", "INFO")]
+    elif params.foam_auto:
         threshold = sea_object.foam_threshold(params)
         notes["foam_auto"] = [(f"Foam where the Jacobian is below {threshold:.2f}", "INFO")]
     return notes
