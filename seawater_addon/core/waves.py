@@ -36,13 +36,6 @@ def spectral_hs(params: SeaParams, w_lo=None, w_hi=None):
     return S.significant_height(S.variance(lambda w: S.spectrum(params, w), w_lo, w_hi))
 
 
-def band_share(params: SeaParams):
-    """The share of the wind sea's variance its geometry band holds (1 without wind)."""
-    if params.wind_speed <= 0:
-        return 1.0
-    return (spectral_hs(params) / S.significant_height(S.total_variance(params))) ** 2
-
-
 def band_warning(params: SeaParams, limit=0.9):
     """What a band that leaves out more than 1 - ``limit`` of the wind sea's variance below its
     longest wave says, or None (the waves shorter than the band are the detail map's, by design)."""

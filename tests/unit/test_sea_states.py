@@ -51,7 +51,10 @@ def test_a_band_that_drops_the_peak_is_named():
     p = SeaParams(spectrum="PIERSON_MOSKOWITZ", wind_speed=20.0, max_wavelength=200.0)
     warning = W.band_warning(p)
     assert warning is not None and warning.startswith("max_wavelength:") and "longer than 200 m" in warning
-    assert W.band_share(p) < 0.9
+    # Pierson-Moskowitz's variance below omega is exp(-beta (w0/omega)^4) of it (by hand): at 20 m/s
+    # (w0 = g / U19.5 = 0.4625 rad/s) the 200 m wave (0.555 rad/s) leaves out exp(-0.74 x 0.482) = 70%.
+    left_out = float(warning.split("left out, ")[1].split("%")[0]) / 100
+    assert left_out == pytest.approx(0.70, abs=0.015)
 
 
 @pytest.mark.parametrize("u10", [10.0, 20.0])
