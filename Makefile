@@ -47,7 +47,7 @@ LINT       := .venv-lint
 LINT_STAMP := $(LINT)/.requirements-installed
 STUBS      := fake-bpy-module-4-5==20260730 fake-bpy-module-5-0==20260730 fake-bpy-module-5-2==20260730
 
-.PHONY: venv render test test-fast test-matrix pytest lint extension validate bench figures reliability sea-states clean
+.PHONY: print-python venv render test test-fast test-matrix pytest lint extension validate bench figures reliability sea-states clean
 
 venv: $(STAMP)
 
@@ -63,6 +63,10 @@ render: $(STAMP)
 
 ## Every test: the static checks, then the pure-numpy core and the bpy tests (renders included).
 test: lint pytest
+
+## The venv's Python for BLENDER, relative to the checkout (farm/openjd's session environment reads it).
+print-python:
+	@echo $(PY)
 
 ## The suite alone, on BLENDER (5.2 by default).
 pytest: $(STAMP)

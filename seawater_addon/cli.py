@@ -16,6 +16,7 @@ from pathlib import Path
 from .core import frames as F
 from .core.normalmap import NORMAL_MAP
 from .core.params import ParameterError
+from .core.scene_file import load_scene
 
 EXIT_FAILED_FRAMES = 1
 EXIT_USAGE = 2
@@ -57,7 +58,7 @@ def build_parser():
     r = sub.add_parser(
         "render", help="render a scene file", description="Render a scene file (TOML) in the background."
     )
-    r.add_argument("scene", help="scene file, e.g. sample_scenes/default.toml")
+    r.add_argument("scene", nargs="?", help="scene file, e.g. sample_scenes/default.toml")
     r.add_argument("--engine", type=str.upper, choices=["EEVEE", "CYCLES"], help="override [render] engine")
     r.add_argument("--frames", help="A or A-B (default: the scene's frame_start-frame_end)")
     r.add_argument("--chunk", help="i/n: render only the i-th of n equal parts of the frames (render farms)")
@@ -72,7 +73,22 @@ def build_parser():
     )
     r.add_argument("--overwrite", action="store_true", help="re-render frames that already exist")
     r.add_argument(
-        "--save-blend", metavar="FILE", help="also save the built scene as a .blend (renders without the add-on)"
+        "--save-blend",
+        metavar="FILE",
+        help="also save the built scene as a .blend (renders without the add-on); an existing one is kept",
+    )
+    r.add_argument("--overwrite-blend", action="store_true", help="with --save-blend: replace an existing .blend")
+    r.add_argument(
+        "--progress",
+        choices=["human", "openjd"],
+        default="human",
+        help="openjd: also print openjd_progress/openjd_status lines for an Open Job Description scheduler",
+    )
+    r.add_argument(
+        "--verify",
+        metavar="DIR",
+        help="render nothing: check that DIR holds every frame of the scene (or, with no scene, every frame "
+        "of its manifest), unchanged and rendered from this scene file",
     )
 
     f = sub.add_parser(
@@ -112,8 +128,10 @@ def _fail(message):
 def cmd_render(args):
     from dataclasses import replace
 
-    from .core.scene_file import load_scene
-
+    if args.scene is None and args.verify is None:
+        return _fail("render: a scene file is needed (or --verify DIR alone)")
+    if args.verify is not None:
+        return _verify(args)
     try:
         spec = load_scene(args.scene)
         render = dict(spec.render)
@@ -127,13 +145,11 @@ def cmd_render(args):
             render["samples"] = args.samples
         if args.passes and render["format"] != "EXR":
             raise ParameterError('--passes: needs EXR output (--format exr or [render] format = "EXR")')
-        first, last = F.parse_frames(args.frames) if args.frames else (render["frame_start"], render["frame_end"])
-        chunk = F.parse_chunk(args.chunk) if args.chunk else (1, 1)
-        render["frame_start"], render["frame_end"] = first, last
         spec = replace(spec, render=render)
+        frames = _frames(args, render)
+        render["frame_start"], render["frame_end"] = frames[0], frames[-1]
         out = Path(args.out)
         _check_out_dir(out)
-        frames = F.chunk_frames(first, last, chunk)
         todo = [
             f
             for f in frames
@@ -142,8 +158,8 @@ def cmd_render(args):
         width, height = render["resolution"]
         need = F.frames_bytes(width, height, render["format"], len(todo), args.passes)
         F.check_free_space(shutil.disk_usage(out).free, need, out)
-        if args.save_blend:
-            _check_new_file(Path(args.save_blend), args.overwrite, "--save-blend")
+        save_blend = args.save_blend and _blend_to_save(Path(args.save_blend), args.overwrite_blend)
+        job = _job(args.scene, render)
     except ParameterError as e:
         return _fail(str(e))
 
@@ -162,11 +178,23 @@ def cmd_render(args):
         for mat in {o.active_material for o in scene.objects if shading.surface_node(o.active_material)}:
             shading.add_passes(mat, scene.view_layers[0])
         compat.use_multilayer_exr(scene.render.image_settings)
-    if args.save_blend:
+    if save_blend:
         session.save_blend(scene, args.save_blend)
         print(f"saved {args.save_blend}")
+    elif args.save_blend:
+        print(f"kept {args.save_blend} (exists; --overwrite-blend replaces it)")
     t0 = time.perf_counter()
-    result = renderer.render_frames(scene, frames, out, spec.name, render["engine"], render["format"], args.overwrite)
+    result = renderer.render_frames(
+        scene,
+        frames,
+        out,
+        spec.name,
+        render["engine"],
+        render["format"],
+        args.overwrite,
+        job=job,
+        progress=_openjd_progress if args.progress == "openjd" else None,
+    )
     total = time.perf_counter() - t0
     print(
         f"{len(result.written)} written, {len(result.skipped)} skipped, {len(result.failed)} failed "
@@ -175,6 +203,68 @@ def cmd_render(args):
     for frame, msg in sorted(result.failed.items()):
         print(f"failed frame {frame}: {msg}", file=sys.stderr)
     return 0 if result.ok else EXIT_FAILED_FRAMES
+
+
+def _frames(args, render):
+    """The frames this run renders: --frames (or the scene's range), then its --chunk."""
+    if args.frames is not None:  # an empty value (an unset farm variable) is an error, not "all"
+        first, last = F.parse_frames(args.frames)
+    else:
+        first, last = render["frame_start"], render["frame_end"]
+    return F.chunk_frames(first, last, F.parse_chunk(args.chunk) if args.chunk is not None else (1, 1))
+
+
+def _job(scene_path, render):
+    """What every frame's manifest entry says of the run that made it."""
+    from .core import manifest
+
+    try:
+        scene_hash = manifest.file_sha256(scene_path)
+    except OSError as e:
+        raise ParameterError(f"{scene_path}: cannot read the scene file ({e.strerror})") from None
+    return {
+        "engine": render["engine"],
+        "samples": render["samples"],
+        "resolution": list(render["resolution"]),
+        "format": render["format"],
+        "scene": str(scene_path),
+        "scene_sha256": scene_hash,
+        "addon_version": manifest.addon_version(),
+    }
+
+
+def _openjd_progress(done, total, message):
+    # Open Job Description reads these lines from a task's stdout (its progress bar and status).
+    print(f"openjd_progress: {100.0 * done / total:.1f}")
+    print(f"openjd_status: {message}")
+
+
+def _verify(args):
+    from .core import manifest
+
+    out = Path(args.verify)
+    try:
+        if not out.is_dir():
+            raise ParameterError(f"--verify: {out} is not a folder")
+        if args.scene is None:
+            problems = manifest.verify_folder(out)
+        else:
+            spec = load_scene(args.scene)
+            render = dict(spec.render)
+            for key in ("engine", "format"):
+                if getattr(args, key):
+                    render[key] = getattr(args, key)
+            files = {
+                f: F.frame_path(out, spec.name, render["engine"], f, render["format"]).name
+                for f in _frames(args, render)
+            }
+            problems = manifest.verify(out, files, _job(args.scene, render)["scene_sha256"])
+    except ParameterError as e:
+        return _fail(str(e))
+    for p in problems:
+        print(f"seawater: verify: {p}", file=sys.stderr)
+    print(f"{out}: {'verified' if not problems else f'{len(problems)} problems'}")
+    return 0 if not problems else EXIT_FAILED_FRAMES
 
 
 def _check_out_dir(out: Path):
@@ -187,13 +277,15 @@ def _check_out_dir(out: Path):
     F.check_writable(out, "--out")
 
 
-def _check_new_file(path: Path, overwrite, label):
+def _blend_to_save(path: Path, overwrite):
+    """Whether --save-blend writes ``path``: once, so that resumed runs and other chunks keep it."""
     if path.suffix != ".blend":
-        raise ParameterError(f"{label}: expected a .blend file, got {str(path)!r}")
-    if path.exists() and not overwrite:
-        raise ParameterError(f"{label}: {path} exists; pass --overwrite to replace it")
+        raise ParameterError(f"--save-blend: expected a .blend file, got {str(path)!r}")
     if not path.parent.is_dir():
-        raise ParameterError(f"{label}: folder {path.parent} does not exist")
+        raise ParameterError(f"--save-blend: folder {path.parent} does not exist")
+    if path.exists() and not path.is_file():
+        raise ParameterError(f"--save-blend: {path} exists and is not a file")
+    return overwrite or not path.exists()
 
 
 def cmd_normal_map(args):
@@ -224,8 +316,6 @@ def cmd_figures(args):
             if e not in ENGINES:
                 raise ParameterError(f"--engines: expected eevee and/or cycles, got {e.lower()!r}")
         resolution = F.parse_resolution(args.resolution) if args.resolution else None
-        from .core.scene_file import load_scene
-
         for s in scenes:
             load_scene(s)  # every file is checked before the first render
         _check_out_dir(Path(args.out))

@@ -24,8 +24,16 @@ def run_check(script, *args, cwd=ROOT, env=None, timeout=300):
     return json.loads(line[len(PREFIX) :])
 
 
-def run_cli(*args, timeout=600):
-    """``python -m seawater_addon ARGS`` from the checkout, as a technical director runs it."""
+def run_cli(*args, timeout=600, file_size_limit=None):
+    """``python -m seawater_addon ARGS`` from the checkout, as a technical director runs it;
+    ``file_size_limit`` bytes is the shell's ``ulimit -f`` (a quota, a nearly full disk)."""
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     cmd = [sys.executable, "-m", "seawater_addon", *map(str, args)]
-    return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env, timeout=timeout)
+    limit = None
+    if file_size_limit is not None:
+        import resource
+
+        def limit():
+            resource.setrlimit(resource.RLIMIT_FSIZE, (file_size_limit, file_size_limit))
+
+    return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env, timeout=timeout, preexec_fn=limit)

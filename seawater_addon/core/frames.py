@@ -11,6 +11,8 @@ from pathlib import Path
 from .params import ParameterError
 
 FRAME_MAX = 1_000_000
+RESOLUTION_MIN = 4  # Blender renders nothing smaller: it silently makes a 1x1 or 3x2 image 4x4
+RESOLUTION_MAX = 16384
 
 
 def parse_frames(text: str):
@@ -34,9 +36,15 @@ def parse_chunk(text: str):
 
 
 def chunk_frames(first: int, last: int, chunk=(1, 1)):
-    """The frames of chunk i of n: contiguous, sizes differing by at most one."""
+    """The frames of chunk i of n: contiguous, sizes differing by at most one. A chunk with no
+    frames is an error: a farm worker that renders nothing has been given a wrong i/n."""
     i, n = chunk
     frames = list(range(first, last + 1))
+    if n > len(frames):
+        raise ParameterError(
+            f"--chunk: {i}/{n} splits {len(frames)} frames ({first}-{last}) into more parts than frames; "
+            f"n may be at most {len(frames)}"
+        )
     size, extra = divmod(len(frames), n)
     start = (i - 1) * size + min(i - 1, extra)
     return frames[start : start + size + (1 if i <= extra else 0)]
@@ -44,8 +52,9 @@ def chunk_frames(first: int, last: int, chunk=(1, 1)):
 
 def parse_resolution(text: str):
     m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text or "")
-    if not m or not (1 <= int(m.group(1)) <= 16384 and 1 <= int(m.group(2)) <= 16384):
-        raise ParameterError(f"--resolution: expected WxH with 1..16384 pixels each, got {text!r}")
+    lo, hi = RESOLUTION_MIN, RESOLUTION_MAX
+    if not m or not (lo <= int(m.group(1)) <= hi and lo <= int(m.group(2)) <= hi):
+        raise ParameterError(f"--resolution: expected WxH with {lo}..{hi} pixels each, got {text!r}")
     return int(m.group(1)), int(m.group(2))
 
 
@@ -71,16 +80,21 @@ def partial_path(path: Path) -> Path:
 
 
 PASSES_MAX = 16  # combined + the light model's terms + Blender's own passes, generously
+# Bytes per pixel of a written frame, measured on rendered seas (Cycles, 16 samples, 320x180): PNG
+# RGB 8-bit 1.45-1.57 (of 3 uncompressed), EXR RGBA float with ZIP 11.5 (of 16). The estimate
+# stays above those and within 2x of them, so a job that fits is not refused.
+BYTES_PER_PIXEL = {"PNG": 2.0, "EXR": 12.8}
+HEADER_BYTES = 4096
 
 
 def frames_bytes(width: int, height: int, fmt: str, n_frames: int, passes: bool = False) -> int:
-    """An upper bound on the bytes ``n_frames`` uncompressed frames take (PNG RGBA 8-bit, EXR RGBA float)."""
-    per_pixel = 4 if fmt == "PNG" else 16 * (PASSES_MAX if passes else 1)
-    return n_frames * (width * height * per_pixel + 64 * 1024)  # + headers and metadata
+    """The bytes ``n_frames`` frames are expected to take on disk (see BYTES_PER_PIXEL)."""
+    per_pixel = BYTES_PER_PIXEL[fmt] * (PASSES_MAX if passes else 1)
+    return int(n_frames * (width * height * per_pixel + HEADER_BYTES))
 
 
 def check_free_space(free: int, need: int, where) -> None:
     if free < need:
         raise ParameterError(
-            f"--out: {where} has {free / 2**20:.1f} MiB free; the frames to render need up to {need / 2**20:.1f} MiB"
+            f"--out: {where} has {free / 2**20:.1f} MiB free; the frames to render need about {need / 2**20:.1f} MiB"
         )

@@ -258,7 +258,10 @@ class _SeaChecks:
         for k, v in values.items():
             check_known(k, SEA, where, "sea setting")
             checked[k] = SEA[k].check(v, where)
-        return cls(**checked)
+        try:
+            return cls(**checked)
+        except ParameterError as e:  # a rule across fields: say where the fields came from
+            raise ParameterError(f"{where}{e}") from None
 
 
 # The dataclass is generated from the table so that names and defaults are stated once.

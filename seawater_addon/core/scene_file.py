@@ -11,6 +11,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
+from .frames import RESOLUTION_MAX, RESOLUTION_MIN
 from .normalmap import NORMAL_MAP_SPECS
 from .params import ParameterError, SeaParams, Spec, check_known, check_shading, defaults, spec_table
 from .presets import preset
@@ -68,7 +69,6 @@ SECTIONS = {
     ),
 }
 SEA_EXTRA = (Spec("enabled", bool, True, doc="Add the sea"),)
-RESOLUTION_MAX = 16384
 
 
 @dataclass(frozen=True)
@@ -109,17 +109,25 @@ def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
     for key in data:
         check_known(key, sorted(known), f"{path}: ")
     name = data.get("name", Path(path).stem)
-    if not isinstance(name, str) or not name or "/" in name:
-        raise ParameterError(f"{path}: name: expected a non-empty string without '/', got {name!r}")
+    if not isinstance(name, str) or not name or "/" in name or not name.isprintable():
+        raise ParameterError(f"{path}: name: expected a non-empty printable string without '/', got {name!r}")
     desc = data.get("description", "")
     if not isinstance(desc, str):
         raise ParameterError(f"{path}: description: expected a string, got {type(desc).__name__}")
+    render_raw = data.get("render", {})
+    if isinstance(render_raw, dict):  # the command line takes "cycles" or "CYCLES": so does the file
+        data = {
+            **data,
+            "render": {
+                k: v.upper() if k in ("engine", "format") and isinstance(v, str) else v for k, v in render_raw.items()
+            },
+        }
     sec = {s: _section(data.get(s, {}), specs, f"{path}: [{s}]") for s, specs in SECTIONS.items()}
     w, h = sec["render"]["resolution"]
     for label, v in (("width", w), ("height", h)):
-        if v != int(v) or not 1 <= v <= RESOLUTION_MAX:
+        if v != int(v) or not RESOLUTION_MIN <= v <= RESOLUTION_MAX:
             raise ParameterError(
-                f"{path}: [render] resolution: {label} must be an integer 1..{RESOLUTION_MAX}, got {v:g}"
+                f"{path}: [render] resolution: {label} must be an integer {RESOLUTION_MIN}..{RESOLUTION_MAX}, got {v:g}"
             )
     sec["render"]["resolution"] = (int(w), int(h))
     if sec["render"]["frame_end"] < sec["render"]["frame_start"]:
@@ -167,7 +175,7 @@ def load_scene(path) -> SceneSpec:
     except OSError as e:
         raise ParameterError(f"{path}: cannot read the scene file ({e.strerror})") from None
     try:
-        data = tomllib.loads(raw.decode("utf-8"))
+        data = tomllib.loads(raw.decode("utf-8-sig"))  # editors on Windows may start the file with a BOM
     except UnicodeDecodeError:
         raise ParameterError(f"{path}: not a UTF-8 text file") from None
     except tomllib.TOMLDecodeError as e:

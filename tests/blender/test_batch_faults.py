@@ -18,7 +18,7 @@ TINY = '[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "CYCLES"\nresoluti
 
 
 def finished_frames(out):
-    return sorted(p for p in out.iterdir() if not p.name.startswith("."))
+    return sorted(p for p in out.iterdir() if p.suffix == ".png" and not p.name.startswith("."))
 
 
 def test_a_killed_render_resumes_and_leaves_no_half_frame(root, tmp_path, reliability):
@@ -42,7 +42,7 @@ def test_a_killed_render_resumes_and_leaves_no_half_frame(root, tmp_path, reliab
     r = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
     assert f"{4 - len(done)} written, {len(done)} skipped, 0 failed of 4 frames" in r.stdout
-    assert [p.name for p in out.iterdir()] and all(not p.name.startswith(".") for p in out.iterdir())
+    assert not [p.name for p in out.iterdir() if ".partial" in p.name]  # no half frame left
     for p in done:  # the frames finished before the kill were kept, not re-rendered
         assert f"exists, skipped -> {p}" in r.stdout
     assert len(finished_frames(out)) == 4
@@ -69,9 +69,9 @@ def test_a_full_disk_is_refused_before_rendering(root, tmp_path, monkeypatch, ca
     monkeypatch.setattr("seawater_addon.blender.batch.session.start", lambda **kw: started.append(1))
     assert cli.main(["render", str(scene), "--frames", "1-10", "--out", str(tmp_path / "o")]) == cli.EXIT_USAGE
     err = capsys.readouterr().err
-    assert "--out:" in err and "0.1 MiB free" in err and "need up to" in err and not started
+    assert "--out:" in err and "0.1 MiB free" in err and "need about" in err and not started
     # frames already on disk are not counted: a resumed job with one frame left fits
-    monkeypatch.setattr(cli.shutil, "disk_usage", lambda p: usage(10**9, 0, 200_000))
+    monkeypatch.setattr(cli.shutil, "disk_usage", lambda p: usage(10**9, 0, 120_000))
     assert cli.main(["render", str(scene), "--frames", "1-10", "--out", str(tmp_path / "o")]) == cli.EXIT_USAGE
     for f in range(1, 10):
         (tmp_path / "o" / f"s_cycles_{f:04d}.png").write_bytes(b"done")

@@ -66,7 +66,7 @@ def test_render_writes_frames_and_resumes(root, tmp_path):
         "frame 2 of 3 (#2)",
         "frame 3 of 3 (#3)",
     ]
-    files = sorted(p.name for p in out.iterdir())
+    files = sorted(p.name for p in out.iterdir() if p.suffix == ".png")
     assert files == ["tiny_cycles_0001.png", "tiny_cycles_0002.png", "tiny_cycles_0003.png"]
     px = images.read_image(out / files[0])
     assert px.shape == (27, 48, 3) and px.std() > 0.01  # not blank

@@ -38,13 +38,31 @@ def test_saved_blend_renders_identically_without_the_addon(root, tmp_path, relia
     reliability("files saved and re-rendered without the add-on (bit-identical Cycles)", 1)
 
 
+def test_a_saved_blend_renders_every_frame_s_caustics_without_the_addon(root, tmp_path, reliability):
+    scene = tmp_path / "c.toml"
+    text = SCENE.replace("frame_start = 12\nframe_end = 12", "frame_start = 1\nframe_end = 3")
+    scene.write_text(
+        text + "[floor]\nenabled = true\ndepth = 2.0\ncaustics = true\ncaustics_size = 64\n"
+        "[camera]\nlocation = [0.0, -4.0, 3.0]\nlook_at = [0.0, 0.0, -2.0]\n"
+    )
+    blend = tmp_path / "c.blend"
+    r = run_cli("render", scene, "--out", tmp_path / "a", "--save-blend", blend)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert sorted(p.name for p in (tmp_path / "c_caustics").iterdir())[-1].endswith("_0003.exr")
+    cli_frames = [images.read_image(tmp_path / "a" / f"c_cycles_{f:04d}.png") for f in (1, 3)]
+    assert np.abs(cli_frames[0] - cli_frames[1]).mean() > 0.002  # the caustics (and waves) move
+    run_check("reload_render.py", blend, tmp_path / "b.png", 3, cwd=tmp_path)  # frame 3, no add-on
+    assert np.array_equal(images.read_image(tmp_path / "b.png"), cli_frames[1])
+    reliability("saved files re-rendered at a later frame with caustics (bit-identical Cycles)", 1)
+
+
 def test_save_blend_never_overwrites(root, tmp_path):
     scene = tmp_path / "s.toml"
     scene.write_text(SCENE)
     blend = tmp_path / "s.blend"
     blend.write_bytes(b"the artist's work")
     r = run_cli("render", scene, "--out", tmp_path, "--save-blend", blend)
-    assert r.returncode == 2 and "--save-blend" in r.stderr and "exists" in r.stderr
+    assert r.returncode == 0 and f"kept {blend} (exists; --overwrite-blend replaces it)" in r.stdout, r.stderr
     assert blend.read_bytes() == b"the artist's work"
 
 

@@ -107,3 +107,17 @@ def test_a_band_that_drops_the_spectrum_s_energy_is_a_warning_naming_the_file(tm
     assert warning.startswith(f"{path}: [sea] max_wavelength: waves longer than 200 m are left out")
     path.write_text('[sea]\nspectrum = "PIERSON_MOSKOWITZ"\nwind_speed = 20.0\n')  # automatic
     assert load_scene(path).warnings() == []
+
+
+def test_files_as_farms_and_editors_write_them(tmp_path):
+    path = tmp_path / "bom.toml"
+    path.write_bytes(b"\xef\xbb\xbf" + b'[render]\nengine = "cycles"\nformat = "exr"\n')  # a BOM, lower case
+    spec = load_scene(path)
+    assert (spec.render["engine"], spec.render["format"]) == ("CYCLES", "EXR")
+    with pytest.raises(ParameterError, match=r"name: expected a non-empty printable string"):
+        parse_scene({"name": "sea\x00"}, "nul.toml")  # a NUL would crash the file writes later
+    with pytest.raises(ParameterError, match=r"resolution: width must be an integer 4\.\.16384, got 3"):
+        parse_scene({"render": {"resolution": [3, 2]}}, "tiny.toml")  # Blender would make it 4x4
+    # a rule across two fields names the file and the table like a rule on one
+    with pytest.raises(ParameterError, match=r"^x\.toml: \[sea\] min_wavelength: expected a number below"):
+        parse_scene({"sea": {"min_wavelength": 50.0, "max_wavelength": 40.0}}, "x.toml")

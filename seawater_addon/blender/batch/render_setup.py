@@ -72,6 +72,7 @@ def configure(
     if file_format == "EXR":
         img.file_format = "OPEN_EXR"
         img.color_depth = "32"
+        img.exr_codec = "ZIP"  # lossless, about half the size of uncompressed float on a rendered sea
     else:
         img.file_format = "PNG"
         img.color_mode = "RGB"

@@ -4,8 +4,11 @@
 from __future__ import annotations
 
 import atexit
+from pathlib import Path
 
 import bpy
+
+from ..sea import caustics_floor
 
 _registered = False
 
@@ -48,7 +51,12 @@ def make_current(scene):
 
 
 def save_blend(scene, path):
-    """Write ``scene`` and everything it uses to a .blend that renders without the add-on."""
+    """Write ``scene`` and everything it uses to a .blend that renders without the add-on.
+
+    What the add-on's frame handler would compute per frame (a caustics floor's image) is baked
+    first, as an image sequence in the folder ``<name>_caustics`` beside the file."""
+    path = Path(path)
+    caustics_floor.bake_sequence(scene, path.with_name(path.stem + "_caustics"))
     for img in bpy.data.images:
         if img.source == "GENERATED" or img.is_dirty:
             img.pack()

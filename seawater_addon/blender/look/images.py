@@ -67,11 +67,58 @@ def write_image(path, pixels, depth=None, overwrite=False, label="output"):
         ok = out.write_image(pixels)
     finally:
         out.close()
-    if not ok:
+    problem = None if ok else out.geterror() or "OpenImageIO reported a failed write"
+    problem = problem or flush_and_check(tmp, w, h, suffix[1:])
+    if problem:
         tmp.unlink(missing_ok=True)
-        raise ParameterError(f"{label}: writing {path} failed: {out.geterror()}")
+        raise ParameterError(f"{label}: writing {path} failed: {problem}")
     os.replace(tmp, path)
     return path
+
+
+FILE_FORMATS = {"png": "png", "exr": "openexr"}  # our format names -> OpenImageIO's
+
+
+def _one_line(text, fallback):
+    return " ".join(str(text).split()) or fallback
+
+
+def image_problem(path, width, height, fmt):
+    """Why ``path`` is not a complete ``width`` x ``height`` image in ``fmt`` ("png"/"exr"), or None.
+
+    The whole image is decoded: a file cut short by a full disk or a file-size limit keeps a
+    valid header, and only its pixels show the cut."""
+    path = Path(path)
+    if not path.is_file():
+        return "not a file"
+    OpenImageIO = oiio()
+    inp = OpenImageIO.ImageInput.open(str(path))
+    if inp is None:
+        return f"not an image ({_one_line(OpenImageIO.geterror(), 'unreadable')})"
+    try:
+        spec = inp.spec()
+        if inp.format_name() != FILE_FORMATS[fmt.lower()]:
+            return f"a {inp.format_name()} file, not {fmt.upper()}"
+        if (spec.width, spec.height) != (width, height):
+            return f"{spec.width}x{spec.height}, not {width}x{height}"
+        if inp.read_image("float") is None:
+            return f"incomplete ({_one_line(inp.geterror(), 'its pixels cannot be read')})"
+    finally:
+        inp.close()
+    return None
+
+
+def flush_and_check(path, width, height, fmt):
+    """Push a just-written file to the disk, then re-open and check it (image_problem)."""
+    try:
+        fd = os.open(path, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+    except OSError as e:
+        return f"cannot flush it ({e.strerror or e})"
+    return image_problem(path, width, height, fmt)
 
 
 def read_image(path):

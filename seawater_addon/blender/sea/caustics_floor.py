@@ -4,13 +4,15 @@
 The pattern is computed by core.caustics from a tiled wave set of the sea's own spectrum, wind
 and seed over ``tile`` metres (the short waves that focus light), refracted towards the sun
 object's actual direction, and multiplies the floor's albedo in both engines. A frame-change
-handler refreshes it; the image is packed, so a saved file renders the last computed pattern.
+handler refreshes it; a file saved for rendering without the add-on carries it as an image
+sequence instead (bake_sequence), one float EXR per frame.
 """
 
 from __future__ import annotations
 
 import json
 from dataclasses import replace
+from pathlib import Path
 
 import bpy
 import numpy as np
@@ -96,34 +98,78 @@ def sea_inputs(floor):
     return sea_object.params_of(sea_obj), float(ior), np.asarray(absorption, np.float64)
 
 
-def update(floor, scene):
+def pixels(floor, scene):
+    """The floor's caustics at the scene's current frame: (size, size, 4) float32 RGBA, rows
+    along +y (Blender's bottom-up order)."""
     cfg = json.loads(floor[KEY])
     sea, ior, absorption = sea_inputs(floor)
     sun = sun_link.linked_sun(scene)
-    img = bpy.data.images.get(cfg["image"])
-    if img is None:
-        return
     L = np.array(_world(sun).col[2][:3]) if sun is not None else np.zeros(3)
     rgba = np.ones((cfg["size"], cfg["size"], 4), np.float32)
     if L[2] <= 0.01:
         rgba[..., :3] = 0.0  # the sun is down (or none is linked): no caustics
-    else:
-        t = W.sim_time(sea, sea_object.scene_seconds(scene))
-        depth = max(-_world(floor).translation.z, 1e-3)
-        intensity = caustics(
-            caustic_waves(sea, cfg["tile"], cfg["size"]),
-            cfg["tile"],
-            t,
-            L,
-            depth,
-            cfg["size"],
-            chop=sea.choppiness,
-            ior=ior,
-        )
-        down = np.exp(-absorption * sun_path(L, depth, ior))
-        rgba[..., :3] = intensity[..., None] * down  # rows along +y: Blender's bottom-up image order
-    img.pixels.foreach_set(rgba.ravel())
+        return rgba
+    t = W.sim_time(sea, sea_object.scene_seconds(scene))
+    depth = max(-_world(floor).translation.z, 1e-3)
+    intensity = caustics(
+        caustic_waves(sea, cfg["tile"], cfg["size"]),
+        cfg["tile"],
+        t,
+        L,
+        depth,
+        cfg["size"],
+        chop=sea.choppiness,
+        ior=ior,
+    )
+    rgba[..., :3] = intensity[..., None] * np.exp(-absorption * sun_path(L, depth, ior))
+    return rgba
+
+
+def update(floor, scene):
+    img = bpy.data.images.get(json.loads(floor[KEY])["image"])
+    if img is None or img.source == "SEQUENCE":  # a baked sequence holds every frame already
+        return
+    img.pixels.foreach_set(pixels(floor, scene).ravel())
     img.update()
+
+
+def bake_sequence(scene, folder) -> list:
+    """Write every caustics floor's image for each of the scene's frames into ``folder`` (float
+    EXR, numbered by frame) and switch its texture to that image sequence, so a saved file
+    renders the same caustics on every frame without the add-on's frame handler. Returns the
+    files written."""
+    folder = Path(folder)
+    floors = [o for o in scene.objects if KEY in o]
+    if not floors:
+        return []
+    folder.mkdir(parents=True, exist_ok=True)
+    written, current = [], scene.frame_current
+    first, last = scene.frame_start, scene.frame_end
+    try:
+        for frame in range(first, last + 1):
+            scene.frame_set(frame)
+            for floor in floors:
+                path = folder / f"{bpy.path.clean_name(floor.name)}_{frame:04d}.exr"
+                rgb = pixels(floor, scene)[::-1, :, :3]  # the file's rows run top-down
+                written.append(images.write_image(path, rgb, depth="float", overwrite=True, label="caustics"))
+    finally:
+        scene.frame_set(current)
+    for floor in floors:
+        cfg = json.loads(floor[KEY])
+        img = bpy.data.images[cfg["image"]]
+        first_file = folder / f"{bpy.path.clean_name(floor.name)}_{first:04d}.exr"
+        if img.packed_file:
+            img.unpack(method="REMOVE")
+        img.source = "SEQUENCE"
+        img.filepath = str(first_file)
+        images.mark_non_color(img)
+        tex = floor.active_material.node_tree.nodes["Caustics"]
+        iu = tex.image_user
+        # Frame F shows file number F - frame_start + 1 + frame_offset: the files carry the frame's own number.
+        iu.frame_start, iu.frame_offset, iu.frame_duration = 1, 0, last
+        iu.use_auto_refresh, iu.use_cyclic = True, False
+        img.reload()
+    return written
 
 
 def sun_path(L, depth, ior):
