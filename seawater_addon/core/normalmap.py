@@ -19,9 +19,21 @@ from .params import ParameterError, Spec, spec_table
 
 IMAGE_SIZE_MAX = 16384
 
+# One disc per row would span the whole sphere (its rim faces away: 31% of texels below the
+# surface); from two on every disc normal stays above its texels' horizon. A radius of sqrt(1/2)
+# reaches the cell's corners: beyond it nothing changes.
+BUMP_RADIUS_MAX = 0.7072
 NORMAL_MAP_SPECS = (
-    Spec("resolution", int, 10, 1, 512, doc="Flat discs per row and column"),
-    Spec("bump_radius", float, 0.5, 0.0, 4.0, lo_open=True, doc="Disc radius in cell units (0.5: neighbours touch)"),
+    Spec("resolution", int, 10, 2, 512, doc="Flat discs per row and column"),
+    Spec(
+        "bump_radius",
+        float,
+        0.5,
+        0.0,
+        BUMP_RADIUS_MAX,
+        lo_open=True,
+        doc="Disc radius in cell units (0.5: neighbours touch; 0.7072: the disc covers its cell)",
+    ),
     Spec("size", int, 1024, 1, IMAGE_SIZE_MAX, doc="Side of the generated image in pixels"),
 )
 NORMAL_MAP = spec_table(NORMAL_MAP_SPECS)

@@ -363,8 +363,9 @@ def foam_stateful(amounts, dt, fade):
     return out
 
 
-def height_at(waves: WaveSet, x, y, t, chop=0.0, iterations=12):
-    """Surface height at world points (x, y): what a script asks to float a boat.
+def surface_at(waves: WaveSet, x, y, t, chop=0.0, iterations=12):
+    """The displaced surface above world points (x, y): (height, unit normal), shapes x.shape
+    and x.shape + (3,). What a script asks to float a boat.
 
     With choppy waves the surface point above (x, y) comes from another rest point p,
     with p + D(p) = (x, y); a fixed-point iteration finds it (it contracts while the
@@ -378,7 +379,12 @@ def height_at(waves: WaveSet, x, y, t, chop=0.0, iterations=12):
             f = evaluate_points(waves, px, py, t, chop)
             px, py = x.ravel() - f["dx"], y.ravel() - f["dy"]
     f = evaluate_points(waves, px, py, t, chop)
-    return f["height"].reshape(x.shape)
+    return f["height"].reshape(x.shape), surface_normal(f).reshape((*x.shape, 3))
+
+
+def height_at(waves: WaveSet, x, y, t, chop=0.0, iterations=12):
+    """Surface height at world points (x, y) (see surface_at)."""
+    return surface_at(waves, x, y, t, chop, iterations)[0]
 
 
 def as_stored(waves: WaveSet) -> WaveSet:

@@ -43,14 +43,23 @@ def test_outside_the_discs_the_normal_is_the_smooth_sphere_normal():
     assert np.allclose(world_normal(gen, u, v), NM.sphere_frame(u, v)[0])
 
 
-def test_bump_radius_one_covers_every_cell_with_a_flat_facet():
-    img = NM.TexGenSphereNormalMap(8, 1.0).image(64)
+def test_the_largest_bump_radius_covers_every_cell_with_a_flat_facet():
+    img = NM.TexGenSphereNormalMap(8, NM.BUMP_RADIUS_MAX).image(64)
     flat = np.all(np.abs(img - [0.5, 0.5, 1.0]) < 1e-6, axis=-1)
     # only the texels at the very disc centres stay (0, 0, 1); the rest are tilted facets
     assert flat.mean() < 0.05
     tangent_discs = NM.TexGenSphereNormalMap(8, 0.5).image(64)
     covered = ~np.all(np.abs(tangent_discs - [0.5, 0.5, 1.0]) < 1e-6, axis=-1)
     assert covered.mean() == pytest.approx(math.pi / 4, abs=0.05)  # pi r^2 of a unit cell
+
+
+def test_every_allowed_map_points_above_the_surface():
+    # the worst case the ranges allow: the fewest, widest discs; z is the encoded normal's third
+    for n in (2, 3):
+        z = NM.TexGenSphereNormalMap(n, NM.BUMP_RADIUS_MAX).image(256)[..., 2] * 2.0 - 1.0
+        assert z.min() > 0.0, n
+    # sqrt(1/2) reaches the corner: the cell's farthest texel, half a diagonal from the centre
+    assert math.hypot(0.5, 0.5) <= NM.BUMP_RADIUS_MAX < math.hypot(0.5, 0.5) + 1e-3
 
 
 def test_sphere_frame_is_orthonormal_and_right_handed():
@@ -62,7 +71,13 @@ def test_sphere_frame_is_orthonormal_and_right_handed():
 
 @pytest.mark.parametrize(
     "kwargs, name",
-    [({"resolution": 0}, "resolution"), ({"bump_radius": 0.0}, "bump_radius"), ({"bump_radius": -1.0}, "bump_radius")],
+    [
+        ({"resolution": 0}, "resolution"),
+        ({"resolution": 1}, "resolution"),  # one disc spans the sphere: its rim points down
+        ({"bump_radius": 0.0}, "bump_radius"),
+        ({"bump_radius": -1.0}, "bump_radius"),
+        ({"bump_radius": 0.75}, "bump_radius"),  # past the cell's corner (sqrt(1/2)) nothing changes
+    ],
 )
 def test_bad_generator_settings_name_the_parameter(kwargs, name):
     with pytest.raises(ParameterError, match=f"^{name}"):
