@@ -199,6 +199,11 @@ def cos(x) -> Value:
     return _math(x.b, "COSINE", x) if _is_node(x) else np.cos(x)
 
 
+def atan2(y, x) -> Value:
+    """The angle of (x, y), -pi..pi (Math ARCTAN2 takes y first, as numpy does)."""
+    return _math(_builder(y, x), "ARCTAN2", y, x) if _is_node(y, x) else np.arctan2(y, x)
+
+
 def muladd(a, c, d) -> Value:
     """a * c + d in one node (Math MULTIPLY_ADD): one pass over a field instead of two."""
     return _math(_builder(a, c, d), "MULTIPLY_ADD", a, c, d) if _is_node(a, c, d) else a * c + d

@@ -6,7 +6,7 @@ import bpy
 from ...core.params import SEA, ParameterError, SeaParams
 from ..batch import render_setup
 from ..look import shading
-from ..sea import camera_follow, derive, sea_object, sun_link
+from ..sea import camera_follow, derive, floating, sea_object, sun_link
 from .props import blender_property
 
 
@@ -112,4 +112,47 @@ class SEAWATER_OT_fit_clip(sea_object.ActiveSeaPoll, bpy.types.Operator):
         return {"FINISHED"}
 
 
-classes = (SEAWATER_OT_add_sea, SEAWATER_OT_update_sea, SEAWATER_OT_fit_clip)
+def _float_targets(context):
+    """(the sea, the meshes to float on it) from the selection: the active object if it is a
+    sea, else the one selected sea; every other selected mesh floats."""
+    selected = list(context.selected_objects)
+    seas = [o for o in selected if sea_object.is_sea(o)]
+    active = context.active_object
+    sea = active if sea_object.is_sea(active) else (seas[0] if len(seas) == 1 else None)
+    return sea, [o for o in selected if o.type == "MESH" and not sea_object.is_sea(o)]
+
+
+class SEAWATER_OT_add_float(bpy.types.Operator):
+    """Float the selected objects on the selected sea: they heave, pitch and roll with its surface"""
+
+    bl_idname = "seawater.add_float"
+    bl_label = "Float on Sea"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        if context.mode != "OBJECT":
+            cls.poll_message_set("Switch to Object Mode to float objects")
+            return False
+        sea, floats = _float_targets(context)
+        if sea is None:
+            cls.poll_message_set("Select one sea (make it active) and the objects to float on it")
+            return False
+        if not floats:
+            cls.poll_message_set("Select the mesh objects to float, then the sea")
+            return False
+        return True
+
+    def execute(self, context):
+        sea, floats = _float_targets(context)
+        try:
+            for obj in floats:
+                floating.add_float(obj, sea)
+        except ParameterError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"Floating {', '.join(repr(o.name) for o in floats)} on {sea.name!r}")
+        return {"FINISHED"}
+
+
+classes = (SEAWATER_OT_add_sea, SEAWATER_OT_update_sea, SEAWATER_OT_fit_clip, SEAWATER_OT_add_float)

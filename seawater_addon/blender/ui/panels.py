@@ -23,6 +23,7 @@ class SEAWATER_PT_main(_SeaWaterPanel, bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.operator("seawater.add_sea", icon="MOD_OCEAN")
+        layout.operator("seawater.add_float", icon="FORCE_BOID")
         obj = context.active_object
         if not sea_object.is_sea(obj):
             layout.label(text="Select a sea to edit it", icon="INFO")

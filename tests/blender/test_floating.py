@@ -1,0 +1,92 @@
+"""Objects in the sea (#18): Float on Sea moves a hull with the surface that renders."""
+
+import math
+
+import bmesh
+import bpy
+import numpy as np
+import pytest
+
+from seawater_addon import api
+from seawater_addon.blender.sea import floating, sea_object
+from seawater_addon.core.params import ParameterError, SeaParams
+from seawater_addon.node_library import node_groups
+
+LENGTH, BEAM = 4.0, 1.5
+
+
+def box(scene, location):
+    me = bpy.data.meshes.new("hull")
+    bm = bmesh.new()
+    bmesh.ops.create_cube(bm, size=1.0)
+    bmesh.ops.scale(bm, vec=(BEAM, LENGTH, 1.0), verts=bm.verts)
+    bm.to_mesh(me)
+    bm.free()
+    obj = bpy.data.objects.new("hull", me)
+    scene.collection.objects.link(obj)
+    obj.location = location
+    return obj
+
+
+def rigid_motion(before, after):
+    """Rotation R and translation t with after = R before + t (Kabsch, least squares)."""
+    c0, c1 = before.mean(0), after.mean(0)
+    u, _, vt = np.linalg.svd((before - c0).T @ (after - c1))
+    r = (u @ vt).T
+    return r, c1 - r @ c0
+
+
+def test_a_hull_heaves_pitches_and_rolls_with_height_at(scene, reliability):
+    # a fine grid (15 cm) over waves of 8 m and more: the mesh the rays hit is the analytic surface
+    sea = sea_object.create_sea(
+        scene.collection,
+        SeaParams(extent="PATCH", size=60.0, resolution=400, min_wavelength=8.0, choppiness=0.8, waves=24, seed=3),
+    )
+    x0, y0 = 3.0, -2.0
+    hull = box(scene, (x0, y0, 0.0))
+    for o in scene.objects:
+        o.select_set(o in (hull, sea))
+    bpy.context.view_layer.objects.active = sea
+    assert bpy.ops.seawater.add_float() == {"FINISHED"}
+    mod = floating.float_modifier(hull)
+    assert mod is not None and mod.node_group.name == node_groups.floating.NAME
+    draft = 0.2  # a fifth of the 1 m box's height
+    rest = np.array([v.co[:] for v in hull.data.vertices])
+    seen = []
+    for frame in (1, 20, 40, 75):
+        scene.frame_set(frame)
+        ev = hull.evaluated_get(bpy.context.evaluated_depsgraph_get())
+        me = ev.to_mesh()
+        moved = np.array([v.co[:] for v in me.vertices])
+        ev.to_mesh_clear()
+        r, t = rigid_motion(rest, moved)
+        h = {
+            k: float(api.height_at(sea, x0 + dx, y0 + dy, frame))
+            for k, (dx, dy) in {
+                "bow": (0, LENGTH / 2),
+                "stern": (0, -LENGTH / 2),
+                "port": (-BEAM / 2, 0),
+                "stb": (BEAM / 2, 0),
+            }.items()
+        }
+        heave = sum(h.values()) / 4 - draft
+        pitch, roll = math.atan2(h["bow"] - h["stern"], LENGTH), math.atan2(h["port"] - h["stb"], BEAM)
+        # Euler XYZ (pitch about X, then roll about Y): R = Ry(roll) Rx(pitch)
+        got_pitch = math.atan2(r[2, 1], r[1, 1])
+        got_roll = math.atan2(r[0, 2], r[0, 0])
+        assert abs(t[2] - heave) < 1e-3, (frame, t[2], heave)
+        assert abs(math.degrees(got_pitch - pitch)) < 0.5 and abs(math.degrees(got_roll - roll)) < 0.5, frame
+        seen.append((heave, math.degrees(pitch), math.degrees(roll)))
+    heaves, pitches, rolls = np.array(seen).T
+    assert np.ptp(heaves) > 0.3 and np.ptp(pitches) > 2.0 and np.ptp(rolls) > 2.0  # it really rides waves
+    reliability("floating hulls checked against height_at (heave, pitch, roll)", len(seen))
+
+
+def test_float_on_sea_needs_a_sea_and_something_to_float(scene):
+    hull = box(scene, (0.0, 0.0, 0.0))
+    for o in scene.objects:
+        o.select_set(o == hull)
+    bpy.context.view_layer.objects.active = hull
+    assert not bpy.ops.seawater.add_float.poll()
+    with pytest.raises(ParameterError, match="sea: expected a sea object"):
+        floating.add_float(hull, hull)
