@@ -261,6 +261,8 @@ def _verify(args):
             problems = manifest.verify(out, files, _job(args.scene, render)["scene_sha256"])
     except ParameterError as e:
         return _fail(str(e))
+    except OSError as e:  # a frame that cannot be read back
+        return _fail(f"--verify: {e.filename or out}: {e.strerror or e}")
     for p in problems:
         print(f"seawater: verify: {p}", file=sys.stderr)
     print(f"{out}: {'verified' if not problems else f'{len(problems)} problems'}")

@@ -6,9 +6,11 @@ import bmesh
 import bpy
 import numpy as np
 import pytest
+from check_scripts import run_check
 
 from seawater_addon import api
-from seawater_addon.blender.sea import floating, sea_object
+from seawater_addon.blender.batch import session
+from seawater_addon.blender.sea import camera_follow, floating, sea_object
 from seawater_addon.core.params import ParameterError, SeaParams
 from seawater_addon.node_library import node_groups
 
@@ -80,6 +82,45 @@ def test_a_hull_heaves_pitches_and_rolls_with_height_at(scene, reliability):
     heaves, pitches, rolls = np.array(seen).T
     assert np.ptp(heaves) > 0.3 and np.ptp(pitches) > 2.0 and np.ptp(rolls) > 2.0  # it really rides waves
     reliability("floating hulls checked against height_at (heave, pitch, roll)", len(seen))
+
+
+def test_a_hull_rides_a_horizon_sea(scene):
+    # The rays hit the horizon sea's rendered mesh, coarser than the analytic surface near the
+    # camera: measured 2-15 mm from height_at 7 m from the startup camera (docs/effects.md).
+    sea = sea_object.create_sea(scene.collection, SeaParams(min_wavelength=8.0, choppiness=0.8, waves=24, seed=3))
+    camera_follow.update_inputs(sea, scene)
+    x0, y0 = 3.0, -2.0
+    hull = box(scene, (x0, y0, 0.0))
+    floating.add_float(hull, sea)
+    rest = np.array([v.co[:] for v in hull.data.vertices])
+    got, want = [], []
+    for frame in (1, 20, 40, 75):
+        scene.frame_set(frame)
+        ev = hull.evaluated_get(bpy.context.evaluated_depsgraph_get())
+        me = ev.to_mesh()
+        got.append(rigid_motion(rest, np.array([v.co[:] for v in me.vertices]))[1][2])
+        ev.to_mesh_clear()
+        hull_points = [(0, LENGTH / 2), (0, -LENGTH / 2), (-BEAM / 2, 0), (BEAM / 2, 0)]
+        want.append(np.mean([api.height_at(sea, x0 + dx, y0 + dy, frame) for dx, dy in hull_points]) - 0.2)
+    assert np.ptp(want) > 0.3 and np.max(np.abs(np.subtract(got, want))) < 0.02, (got, want)
+
+
+def test_a_saved_file_floats_the_hull_without_the_addon(scene, tmp_path):
+    sea = sea_object.create_sea(
+        scene.collection, SeaParams(extent="PATCH", size=40.0, resolution=64, choppiness=0.8, waves=12, seed=8)
+    )
+    hull = box(scene, (1.0, 2.0, 0.0))
+    floating.add_float(hull, sea)
+    scene.frame_set(30)
+    ev = hull.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    me = ev.to_mesh()
+    here = np.array([v.co[:] for v in me.vertices])
+    ev.to_mesh_clear()
+    assert np.abs(here - np.array([v.co[:] for v in hull.data.vertices])).max() > 0.05  # it moved
+    blend = tmp_path / "float.blend"
+    session.save_blend(scene, blend)
+    there = np.array(run_check("float_check.py", blend, hull.name, 30)["vertices"])
+    assert np.abs(there - here).max() < 1e-6
 
 
 def test_float_on_sea_needs_a_sea_and_something_to_float(scene):
