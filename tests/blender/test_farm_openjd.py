@@ -52,6 +52,17 @@ def test_the_template_passes_openjd_check():
     assert r.returncode == 0 and "passes validation" in r.stdout, r.stdout + r.stderr
 
 
+def test_deadline_cloud_reads_the_bundle_as_it_stands():
+    from deadline.client.job_bundle.parameters import read_job_bundle_parameters
+
+    # what `deadline bundle submit` reads first: the template's parameters, the bundle's values
+    # (it refuses a PATH default that leaves the bundle's folder, as SeawaterDir's "../../.." did)
+    params = {p["name"]: p for p in read_job_bundle_parameters(str(BUNDLE))}
+    assert {"SceneFile", "SeawaterDir", "Frames", "FramesPerTask", "Engine", "OutputDir"} <= set(params)
+    assert params["Frames"]["value"] == "1-24" and params["FramesPerTask"]["value"] == 4
+    assert "value" not in params["SceneFile"] and "value" not in params["SeawaterDir"]  # the studio's paths
+
+
 def test_the_job_renders_what_the_command_line_renders_and_verifies_it(tmp_path, reliability):
     scene = tmp_path / "farm.toml"
     scene.write_text(SCENE.format(4))

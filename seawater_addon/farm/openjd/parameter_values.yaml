@@ -1,7 +1,6 @@
-# Default values for `deadline bundle submit`; the submitter (or --parameter Name=Value) overrides them.
+# Default values for `deadline bundle submit`; the submitter (or --parameter Name=Value) overrides
+# them. SceneFile and SeawaterDir have none: they are the studio's paths (docs/farm.md).
 parameterValues:
-  - name: SceneFile
-    value: ../../../sample_scenes/default.toml
   - name: Frames
     value: 1-24
   - name: FramesPerTask

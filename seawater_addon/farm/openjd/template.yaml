@@ -29,7 +29,7 @@ parameterDefinitions:
     type: PATH
     objectType: DIRECTORY
     dataFlow: NONE
-    default: ../../..
+    # No default: Deadline Cloud refuses a PATH default outside the bundle's folder.
     description: The seawater checkout on the workers (its Makefile makes the venv once per session).
     userInterface:
       control: CHOOSE_DIRECTORY
