@@ -87,6 +87,21 @@ def test_a_hull_heaves_pitches_and_rolls_with_height_at(scene, reliability):
 def test_a_hull_rides_a_horizon_sea(scene):
     # The rays hit the horizon sea's rendered mesh, coarser than the analytic surface near the
     # camera: measured 2-15 mm from height_at 7 m from the startup camera (docs/effects.md).
+    # The sea's detail follows the camera: the test's own, where the startup scene has one.
+    cam = bpy.data.objects.new("float camera", bpy.data.cameras.new("float camera"))
+    scene.collection.objects.link(cam)
+    cam.location = (7.36, -6.93, 4.96)
+    cam.rotation_euler = (math.radians(63.6), 0.0, math.radians(46.7))
+    r = scene.render  # and the render size the sea's triangles are sized for (pixels)
+    before = scene.camera, r.resolution_x, r.resolution_y, r.resolution_percentage
+    scene.camera, r.resolution_x, r.resolution_y, r.resolution_percentage = cam, 1920, 1080, 100
+    try:
+        _ride_horizon(scene)
+    finally:
+        scene.camera, r.resolution_x, r.resolution_y, r.resolution_percentage = before
+
+
+def _ride_horizon(scene):
     sea = sea_object.create_sea(scene.collection, SeaParams(min_wavelength=8.0, choppiness=0.8, waves=24, seed=3))
     camera_follow.update_inputs(sea, scene)
     x0, y0 = 3.0, -2.0
