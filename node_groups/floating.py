@@ -22,7 +22,7 @@ from . import expr
 from .groups import ensure_tree
 
 NAME = "SeaWater Float"
-VERSION = 1
+VERSION = 2  # 2: one Transform node (rotation, then translation) instead of two
 INPUTS = (
     ("Geometry", "GEOMETRY", None),
     ("Sea", "OBJECT", None),
@@ -86,12 +86,11 @@ def _build(tree):
     b.link(roll.socket, euler.inputs["Y"])
     lift = b.node("ShaderNodeCombineXYZ", depth=12)
     b.link(heave.socket, lift.inputs["Z"])
-    # Rotate about the origin first, then lift: the hull tilts about its waterline point.
-    turn = b.node("GeometryNodeTransform", depth=13)
-    b.link(gin.outputs["Geometry"], turn.inputs["Geometry"])
-    b.link(euler.outputs["Vector"], turn.inputs["Rotation"])
-    move = b.node("GeometryNodeTransform", depth=14)
-    b.link(turn.outputs["Geometry"], move.inputs["Geometry"])
+    # Transform Geometry rotates about the origin before it translates: the hull tilts about its
+    # waterline point, then lifts, in one pass over its vertices.
+    move = b.node("GeometryNodeTransform", depth=13)
+    b.link(gin.outputs["Geometry"], move.inputs["Geometry"])
+    b.link(euler.outputs["Vector"], move.inputs["Rotation"])
     b.link(lift.outputs["Vector"], move.inputs["Translation"])
     gout = b.node("NodeGroupOutput", depth=15)
     b.link(move.outputs["Geometry"], gout.inputs["Geometry"])
