@@ -10,7 +10,7 @@ for the errata of the printed equations.
 
 from __future__ import annotations
 
-from .expr import PI, clamp, dot, exp, greater, maximum, minimum, mix, normalize, scale, sqrt, vmix
+from .expr import PI, clamp, dot, exp, greater, maximum, minimum, mix, normalize, scale, sqrt, vexp, vmix
 from .groups import formula
 
 SHADER = "ShaderNodeTree"
@@ -144,3 +144,13 @@ def refract(I, N, n1, n2):
     tir = greater(0.0, k)
     T = scale(I, eta) + scale(Nf, eta * c1 - sqrt(maximum(k, 0.0)))
     return vmix(T, reflect(I, Nf), tir), tir
+
+
+def sun_transmittance(L, depth, ior, absorption):
+    """Beer-Lambert on the sun's way down to ``depth`` below a flat surface, per RGB channel:
+    exp(-a depth / cos theta_t), theta_t the refracted sun ray's angle from the vertical
+    (Snell: sin theta_t = sin theta_sun / ior). ``L`` points towards the sun."""
+    cos_sun = dot(normalize(L), (0.0, 0.0, 1.0))
+    sin_t2 = (1.0 - cos_sun * cos_sun) / (ior * ior)
+    cos_t = sqrt(maximum(1.0 - sin_t2, 1e-6))
+    return vexp(scale(absorption, -depth / cos_t))

@@ -13,8 +13,8 @@
   emission; the sun lamp itself is kept out of glossy rays so the highlight is counted once.
 * Depth colour in Cycles: ``Shader Through Volume`` leaves the refracted light uncoloured and
   ``Volume`` absorbs it along each ray's real path (Beer-Lambert per RGB channel, the same
-  coefficients). Shadow rays pass unabsorbed: the sea casts no shadow, and the sun's light on
-  a floor is the caustics image's business.
+  coefficients). Shadow rays pass unabsorbed: the sea casts no shadow, and the sun's way down
+  to a floor is the floor material's business (node_groups/floor.py).
   EEVEE's ``Shader`` applies the absorption at the surface for a path to a flat floor.
 * The ``Debug`` output shows one term (``Debug`` input, see DEBUG) as emission, for the tests.
   It is a separate output so renders compile none of it unless a material output uses it.
@@ -27,13 +27,15 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 8  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 10  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
 # 8: Roughness 0 means automatic: Beckmann's m^2 is then Auto Slope Variance (core.sea_state);
 #    Detail Slope Variance: the map's slopes, handed to m^2 in the share Detail Lost (on any sea);
 #    the shading normal is kept valid for reflection as Cycles does (optics.valid_reflection_normal)
+# 9: Floor Depth 0 means automatic: the floor lies at Sea Depth, the sea's own water depth
+# 10: Floor Plane, Floor Color: EEVEE shows a known flat floor where the refracted ray meets it
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -47,7 +49,7 @@ INPUTS = (
     ("Ks", "FLOAT", optics.PI / 4.0, 0.0, 10.0),
     ("Water Color", "COLOR", (0.02, 0.12, 0.16, 1.0)),
     ("Absorption", "VECTOR", (0.45, 0.07, 0.03)),
-    ("Floor Depth", "FLOAT", 1000.0, 0.0, 1e6),
+    ("Floor Depth", "FLOAT", 0.0, 0.0, 1e6),
     ("Sun Direction", "VECTOR", (0.0, 0.0, 1.0)),
     ("Sun Irradiance", "FLOAT", 3.0, 0.0, 1e5),
     ("Sun Color", "COLOR", (1.0, 1.0, 1.0, 1.0)),
@@ -63,6 +65,11 @@ INPUTS = (
     ("Detail Lost", "FLOAT", 0.0, 0.0, 1.0),
     ("Auto Slope Variance", "FLOAT", 0.04, 0.0, 10.0),
     ("Detail Slope Variance", "FLOAT", 0.0, 0.0, 10.0),
+    ("Sea Depth", "FLOAT", 200.0, 0.0, 1e5),
+    # EEVEE only: 1 shows the known flat floor (Floor Color: its albedo x caustics where the
+    # refracted view ray meets it) instead of screen-space refraction, whose rays leave the frame.
+    ("Floor Plane", "FLOAT", 0.0, 0.0, 1.0),
+    ("Floor Color", "COLOR", (0.0, 0.0, 0.0, 1.0)),
 )
 # Terms also available as plain values, for AOV passes (compiled only where something uses them).
 PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
@@ -135,10 +142,14 @@ def _build(tree):
     m = sqrt(m2 + unresolved)
     spec, F, D, G = optics.cook_torrance(N, V, L, m, 1.0, ior, inp("Ks"), inp("Sun Irradiance"))
 
-    # Beer-Lambert down the refracted ray to a flat floor: path = depth / |T.z|.
+    # Beer-Lambert down the refracted ray to a flat floor: path = depth / |T.z|; the floor at the
+    # artist's depth, or with Floor Depth 0 at the sea's (the depth its waves feel).
+    floor = inp("Floor Depth")
     down = maximum(-dot(T, (0.0, 0.0, 1.0)), 1e-3)
-    path = inp("Floor Depth") / down
+    floor_depth = floor + (1.0 - greater(floor, 0.0)) * inp("Sea Depth")
+    path = floor_depth / down
     transmittance = vexp(scale(inp("Absorption", True), -path))
+    sun_down = optics.sun_transmittance(L, floor_depth, ior, inp("Absorption", True))  # node_groups/floor.py
     refr_on = inp("Refraction")
     refl_w = inp("Reflection") * F_view
     deep = scale(splat(1.0) - transmittance, refr_on) + splat(1.0 - refr_on)
@@ -157,17 +168,30 @@ def _build(tree):
     b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
     foam_fac = inp("Foam") * inp("Foam Amount")
 
-    def surface_shader(refraction_color):
-        """foam_mix(refl F Glossy + (1 - refl F)(refraction + body) + highlight)."""
+    def surface_shader(refraction_color, floor_plane=False):
+        """foam_mix(refl F Glossy + (1 - refl F)(refraction + body) + highlight); with
+        ``floor_plane`` the refraction is, where Floor Plane is 1, the known floor: a diffuse lobe
+        facing up (lit by the sun and sky at the surface, as the floor is through the water)
+        of Floor Color times the water's transmittance."""
         refraction = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
         refraction.distribution = "SHARP" if "SHARP" in _enum(refraction, "distribution") else "GGX"
         if isinstance(refraction_color, Sock):
             b.link(refraction_color.socket, refraction.inputs["Color"])
         else:
             refraction.inputs["Color"].default_value = refraction_color
+        through = refraction.outputs["BSDF"]
+        if floor_plane:
+            up = b.node("ShaderNodeCombineXYZ", depth=d - 1)  # a linked normal: an unlinked one is ignored
+            up.inputs["Z"].default_value = 1.0
+            floor = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=Sock(b, up.outputs["Vector"], True))
+            lit = _color(b, inp("Floor Color", True)) * sun_down  # as the floor's own material has it
+            b.link((lit * refraction_color).socket, floor.inputs["Color"])
+            pick = _shader(b, "ShaderNodeMixShader", d + 1, Fac=clamp(inp("Floor Plane"), 0.0, 1.0))
+            _pair(b, pick, refraction.outputs["BSDF"], floor.outputs["BSDF"])
+            through = pick.outputs["Shader"]
         refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
         add_body = _shader(b, "ShaderNodeAddShader", d + 2)
-        _pair(b, add_body, refraction.outputs["BSDF"], body.outputs["BSDF"])
+        _pair(b, add_body, through, body.outputs["BSDF"])
         _pair(b, refr_mix, body.outputs["BSDF"], add_body.outputs["Shader"])
         fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=refl_w)
         _pair(b, fres, refr_mix.outputs["Shader"], glossy.outputs["BSDF"])
@@ -177,7 +201,7 @@ def _build(tree):
         _pair(b, foam_mix, lit.outputs["Shader"], foam_bsdf.outputs["BSDF"])
         return foam_mix.outputs["Shader"]
 
-    at_surface = surface_shader(transmittance)
+    at_surface = surface_shader(transmittance, floor_plane=True)
     through_volume = surface_shader((1.0, 1.0, 1.0, 1.0))
 
     # The volume: absorption coefficient sigma_a = Density * (1 - Color) per channel.

@@ -86,12 +86,3 @@ def _surface(waves: WaveSet, tile, t, chop, n, dtype: DTypeLike = np.float64):
     X, Y = np.meshgrid(xs.astype(dtype), xs.astype(dtype), indexing="ij")
     P = np.stack([X.ravel() + fields["dx"], Y.ravel() + fields["dy"], fields["height"]], -1)
     return P, area_vectors(fields)
-
-
-def transmitted_fraction(waves: WaveSet, tile: float, t: float, sun_dir, chop=0.0, ior=1.333, n=1024):
-    """The flux through the surface relative to E L_z times the tile's area (energy check)."""
-    L = np.asarray(sun_dir, np.float64) / np.linalg.norm(sun_dir)
-    _P, A = _surface(waves, tile, t, chop, n)
-    Nrm = A / np.linalg.norm(A, axis=-1, keepdims=True)
-    F, _ = optics.fresnel(np.clip(optics.dot(Nrm, L), 0, 1), 1.0, ior)
-    return float(np.mean((1 - F) * np.maximum(optics.dot(A, L), 0.0)) / L[2])

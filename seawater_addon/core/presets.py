@@ -122,6 +122,7 @@ PRESETS = {
         },
         "shading": {
             "roughness": 0.0,
+            "floor_depth": 0.0,  # automatic: the floor at the sea's 3 m
             "water_color": (0.02, 0.09, 0.09),
             "absorption": water_absorption(CDOM_440["tropical_shallows"]),
         },

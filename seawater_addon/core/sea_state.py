@@ -36,9 +36,24 @@ FOAM_SAMPLES = 64  # per side of the sample grid the automatic foam threshold is
 FOAM_INSTANTS = (0.0, 7.3, 13.9, 21.1)  # seconds: instants sampled (not multiples of a wave period)
 
 
-def geometry_slope_variance(waves: W.WaveSet) -> float:
-    """Mean-square slope of the height field's waves: sum (k A)^2 / 2."""
-    return float(np.sum((waves.k * waves.amplitude) ** 2) / 2.0)
+def geometry_slope_variance(waves: W.WaveSet, spacing: float = 0.0, interpolated: bool = True) -> float:
+    """Mean-square slope the geometry's shading normals carry: sum (k A)^2 / 2 for exact normals
+    (``spacing`` 0: a horizon sea's analytic ones), less on a patch's grid of ``spacing`` metres as
+    Blender shades it. A vertex normal, the mean of the Newell normals of its four quads, sees a
+    wave of phase steps a = kx d, b = ky d through the central difference and the neighbouring
+    rows' average, T_x = sinc(a) cos^2(b / 2) (T_y likewise); normals interpolated across a
+    triangle keep (3 + cos a + cos b + cos(a +- b)) / 6 of that variance (either diagonal), for
+    ``interpolated``. A wave at the grid's Nyquist keeps none: measured on the evaluated mesh, a
+    400 m, 512-vertex patch at 4 m/s holds 0.0051 where sum (k A)^2 / 2 is 0.0092."""
+    if spacing <= 0.0:
+        return float(np.sum((waves.k * waves.amplitude) ** 2) / 2.0)
+    a, b = waves.kx * spacing, waves.ky * spacing
+    tx = np.sinc(a / np.pi) * np.cos(b / 2.0) ** 2  # numpy's sinc is sin(pi x) / (pi x)
+    ty = np.sinc(b / np.pi) * np.cos(a / 2.0) ** 2
+    variance = waves.amplitude**2 / 2.0 * ((waves.kx * tx) ** 2 + (waves.ky * ty) ** 2)
+    if interpolated:
+        variance = variance * (3.0 + np.cos(a) + np.cos(b) + (np.cos(a - b) + np.cos(a + b)) / 2.0) / 6.0
+    return float(np.sum(variance))
 
 
 def map_band(sea: SeaParams, tile: float, pixels: int):
@@ -81,7 +96,8 @@ def split_slopes(total: float, geometry: float, map_band: float, strength: float
 
 def slopes(sea: SeaParams, waves: W.WaveSet, tile: float, pixels: int, strength: float = 1.0) -> Slopes:
     total = S.cox_munk_mss(sea.wind_speed)
-    return split_slopes(total, geometry_slope_variance(waves), map_slope_variance(sea, tile, pixels), strength)
+    geometry = geometry_slope_variance(waves, sea.nyquist_wavelength / 2.0)  # a patch's grid spacing
+    return split_slopes(total, geometry, map_slope_variance(sea, tile, pixels), strength)
 
 
 def foam_threshold(sea: SeaParams, waves: W.WaveSet) -> float:

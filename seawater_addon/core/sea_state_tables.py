@@ -62,15 +62,32 @@ def _jonswap_rows():
             ]
 
 
-def _slope_rows():
-    for u in (3.0, 5.0, 8.0, 10.0, 12.0, 15.0):
-        p = SeaParams(wind_speed=u)
+SLOPE_WINDS = (3.0, 5.0, 8.0, 10.0, 12.0, 15.0)
+
+
+def _slope_rows(layout=None):
+    for u in SLOPE_WINDS:
+        p = SeaParams(wind_speed=u, **(layout or {}))
         s = sea_state.slopes(p, W.make_waves(p), 20.0, 512)
         yield (
             [f"{u:g}"]
             + [f"{v:.4f}" for v in (s.total, s.geometry, s.map, s.beckmann)]
             + [f"{math.sqrt(s.beckmann):.3f}"]
         )
+
+
+PATCH = {"extent": "PATCH", "size": 400.0, "resolution": 512}
+
+
+def _patch_geometry_rows():
+    for u in SLOPE_WINDS:
+        p = SeaParams(wind_speed=u, **PATCH)
+        ws = W.make_waves(p)
+        exact = sea_state.geometry_slope_variance(ws)
+        spacing = p.size / (p.resolution - 1)
+        vertex = sea_state.geometry_slope_variance(ws, spacing, interpolated=False)
+        shaded = sea_state.geometry_slope_variance(ws, spacing)
+        yield [f"{u:g}", f"{exact:.4f}", f"{vertex:.4f}", f"{shaded:.4f}", f"{shaded / exact:.0%}"]
 
 
 def _foam_rows():
@@ -146,6 +163,15 @@ def markdown() -> str:
         "",
     ]
     out += _table(["U10 m/s", "Cox-Munk", "geometry", "map", "Beckmann m^2", "m"], _slope_rows())
+    out += [
+        "On a patch the geometry's slopes are those of Blender's vertex normals (the mean of the four quads' "
+        "normals around each vertex), interpolated across each triangle: they lose the waves near the grid's "
+        "Nyquist, and the automatic m^2 takes them (`sea_state.geometry_slope_variance`). A 400 m patch of 512 "
+        "vertices (the glitter test's, `tests/blender/test_glitter.py`):",
+        "",
+    ]
+    out += _table(["U10 m/s", "sum (kA)^2/2", "vertex normals", "shaded", "kept"], _patch_geometry_rows())
+    out += _table(["U10 m/s", "Cox-Munk", "geometry", "map", "Beckmann m^2", "m"], _slope_rows(PATCH))
     out += [
         "## Foam: Monahan's whitecaps on any grid",
         "",

@@ -5,23 +5,24 @@ import json
 import bpy
 import numpy as np
 import pytest
+from mathutils import Vector
 
-from seawater_addon.blender.batch import scene_build
+from seawater_addon.blender.batch import scene_build, session
+from seawater_addon.blender.look import floor as floor_look
+from seawater_addon.blender.look import shading
 from seawater_addon.blender.sea import caustics_floor
-from seawater_addon.core.caustics import transmitted_fraction
 from seawater_addon.core.scene_file import parse_scene
+
+SPEC = {
+    "sea": {"resolution": 64, "size": 100.0, "max_wavelength": 50.0, "wind_speed": 5.0},
+    "floor": {"enabled": True, "depth": 3.0, "caustics": True, "caustics_tile": 8.0, "caustics_size": 64},
+    "sun": {"elevation": 70.0},
+}
 
 
 @pytest.fixture
 def built():
-    spec = parse_scene(
-        {
-            "sea": {"resolution": 64, "size": 100.0, "max_wavelength": 50.0, "wind_speed": 5.0},
-            "floor": {"enabled": True, "depth": 3.0, "caustics": True, "caustics_tile": 8.0, "caustics_size": 64},
-            "sun": {"elevation": 70.0},
-        },
-        "c.toml",
-    )
+    spec = parse_scene(SPEC, "c.toml")
     scene = scene_build.build_scene(spec)
     floor = next(o for o in scene.objects if caustics_floor.KEY in o)
     yield scene, floor
@@ -35,28 +36,22 @@ def pixels(floor):
     return px.reshape(img.size[1], img.size[0], 4)[..., :3]
 
 
-def sun_way_down(sun_z, depth, ior, absorption):
-    """exp(-a * path): the sun's refracted ray, hand-derived from Snell's law for a flat surface."""
-    cos_t = np.sqrt(1.0 - (1.0 - sun_z**2) / ior**2)
-    return np.exp(-np.asarray(absorption) * depth / cos_t)
-
-
 def test_floor_caustics_conserve_the_transmitted_flux_and_move(built):
     scene, floor = built
     rgb = pixels(floor).copy()
-    cfg = json.loads(floor[caustics_floor.KEY])
-    sea, ior, absorption = caustics_floor.sea_inputs(floor)  # what its sea has now
-    down = sun_way_down(np.sin(np.radians(70.0)), 3.0, ior, absorption)
-    assert absorption[0] > 0.3  # the default water: red goes first on the way down
-    assert np.allclose(rgb / down, (rgb / down)[..., :1], rtol=1e-4, atol=1e-6)  # one pattern, tinted
-    a = rgb[..., 0] / down[0]
+    _sea, ior, _absorption = caustics_floor.sea_inputs(floor)  # what its sea has now
+    # the focusing only, the same in every channel: the floor's material adds the water's colour
+    assert np.array_equal(rgb, np.repeat(rgb[..., :1], 3, axis=-1))
+    a = rgb[..., 0]
     sun = np.array(caustics_floor._world(scene.seawater.sun).col[2][:3])  # the scene's linked sun
     assert sun[2] == pytest.approx(np.sin(np.radians(70.0)), abs=1e-6)
-    ws = caustics_floor.caustic_waves(sea, cfg["tile"], cfg["size"])
     assert a.std() > 0.02
-    assert a.mean() == pytest.approx(transmitted_fraction(ws, cfg["tile"], 1 / 24, sun, sea.choppiness, n=64), rel=0.01)
+    # Hand-derived: the floor gets the flux through the mean plane less Schlick's reflected share at
+    # cos_i = sin(70 degrees) (a periodic surface passes its mean plane's flux; see test_caustics.py)
+    f0 = ((ior - 1.0) / (ior + 1.0)) ** 2
+    assert a.mean() == pytest.approx(1.0 - (f0 + (1.0 - f0) * (1.0 - sun[2]) ** 5), rel=0.01)
     scene.frame_set(20)  # the frame-change handler refreshes the pattern
-    assert np.abs(pixels(floor)[..., 0] / down[0] - a).mean() > 0.01  # the pattern moved with the waves
+    assert np.abs(pixels(floor)[..., 0] - a).mean() > 0.01  # the pattern moved with the waves
 
 
 def test_the_floor_follows_its_sea_and_the_suns_link(built):
@@ -77,4 +72,33 @@ def test_floor_material_multiplies_albedo_by_the_caustics(built):
     nt = floor.active_material.node_tree
     tex = nt.nodes["Caustics"]
     assert tex.image is not None and tex.extension == "REPEAT"
-    assert any(l.to_node.name == "Principled BSDF" and l.to_socket.name == "Base Color" for l in nt.links)
+    links = {(l.from_node.name, l.to_node.name, l.to_socket.name) for l in nt.links}
+    assert ("Caustics", "SeaWater Floor", "Caustics") in links  # focusing x albedo x the way down
+    assert ("SeaWater Floor", "Principled BSDF", "Base Color") in links
+
+
+def test_the_floor_takes_its_water_and_sun_from_the_links():
+    """The floor's sun's way down follows edits of the sea's water, the sea's height and the
+    linked sun, and a newly linked sun, through drivers (no Python per frame)."""
+    scene = scene_build.build_scene(parse_scene(SPEC, "c.toml"))
+    session.make_current(scene)  # drivers write back to the data of the window's scene
+    floor = next(o for o in scene.objects if caustics_floor.KEY in o)
+    sea = floor.seawater.caustics_of
+    water = shading.surface_node(sea.active_material).inputs
+    node = floor_look.floor_node(floor.active_material)
+    water["IOR"].default_value = 1.5
+    water["Absorption"].default_value = (0.2, 0.1, 0.05)
+    sea.location.z = 0.5
+    sun = scene.seawater.sun
+    sun.rotation_euler = (0.3, 0.2, 1.0)
+    bpy.context.view_layer.update()
+    assert node.inputs["IOR"].default_value == pytest.approx(1.5)
+    assert tuple(node.inputs["Absorption"].default_value) == pytest.approx((0.2, 0.1, 0.05))
+    assert node.inputs["Water Level"].default_value == pytest.approx(0.5)
+    assert Vector(node.inputs["Sun Direction"].default_value).angle(sun.matrix_world.col[2].xyz) < 1e-4
+    other = bpy.data.objects.new("Other Sun", bpy.data.lights.new("Other Sun", "SUN"))
+    other.rotation_euler = (-0.4, 0.1, 0.0)
+    scene.collection.objects.link(other)
+    scene.seawater.sun = other  # the Lighting panel's pick
+    bpy.context.view_layer.update()
+    assert Vector(node.inputs["Sun Direction"].default_value).angle(other.matrix_world.col[2].xyz) < 1e-4

@@ -1,5 +1,6 @@
-"""Depth colour: Cycles absorbs in a volume along the real ray path, EEVEE at the surface; on a
-flat sea over a white floor both follow Beer-Lambert and agree with each other."""
+"""Depth colour: Cycles absorbs the view's way up in a volume along the real ray path, EEVEE at the
+surface, and in both the floor's material absorbs the sun's way down; on a flat sea over a white
+floor both follow the two-way Beer-Lambert law and agree with each other."""
 
 import numpy as np
 import pytest
@@ -48,14 +49,43 @@ def floor_colour(engine, tmp_path, samples):
 def test_depth_colour_follows_beer_lambert_in_both_engines(tmp_path, reliability):
     cycles = floor_colour("CYCLES", tmp_path, 16)
     eevee = floor_colour("EEVEE", tmp_path, 2)  # a flat, still scene: EEVEE converges at once
+    # The two-way law, hand-derived: the sun 89 degrees up refracts to sin(theta_t) = cos(89) / n,
+    # the camera looks straight down; an extra depth dd costs exp(-a dd / cos(theta_t)) on the
+    # sun's way down and exp(-a dd) on the view's way up.
+    cos_t = np.sqrt(1.0 - (np.cos(np.radians(89.0)) / 1.333) ** 2)
     for colours in (cycles, eevee):
-        # depth to depth, each channel dims by exp(-a * extra depth) (straight down and back up
-        # through the flat surface: only the view path is in the water's volume)
         for i in (1, 2):
-            want = np.exp(-PURE_WATER * (DEPTHS[i] - DEPTHS[0]))
-            assert np.allclose(colours[i] / colours[0], want, rtol=0.05, atol=0.002), (colours[i] / colours[0], want)
+            dd = DEPTHS[i] - DEPTHS[0]
+            want = np.exp(-PURE_WATER * dd * (1.0 / cos_t + 1.0))
+            # atol: red at 10 m keeps 0.0022 of the 1 m floor, which Blender 4.5 renders as 0
+            assert np.allclose(colours[i] / colours[0], want, rtol=0.05, atol=0.003), (colours[i] / colours[0], want)
     assert cycles[2, 0] < 0.1 * cycles[0, 0] and cycles[2, 2] > 0.8 * cycles[0, 2]  # 10 m: red is gone
-    # the EEVEE approximation against the Cycles volume: within 3% at every depth and channel
-    # (or 0.002 where the floor is nearly black)
-    assert np.allclose(eevee, cycles, rtol=0.03, atol=0.002), (eevee, cycles)
+    # the EEVEE approximation against the Cycles volume: within 5% at every depth and channel
+    # (or 0.002 where the floor is nearly black). EEVEE's refracted floor is quantised: the ratio of
+    # the floor seen through the water to the floor seen bare jumps between 0.929 and 0.966 in blue
+    # (1.5% in green) as the sun's strength goes from 2.6 to 3.6, where Cycles' is 0.966 throughout.
+    assert np.allclose(eevee, cycles, rtol=0.05, atol=0.002), (eevee, cycles)
     reliability("depths compared, EEVEE surface approximation vs Cycles volume (3 channels)", len(DEPTHS))
+
+
+def test_an_automatic_floor_depth_is_the_seas_depth(tmp_path):
+    """Floor Depth 0 puts the EEVEE floor at the sea's own depth: as bright as the floor set
+    explicitly to that depth, and brighter in red than at the default sea's 200 m."""
+    render = {**SCENE["render"], "engine": "EEVEE", "samples": 2}
+    scene = scene_build.build_scene(parse_scene({**SCENE, "render": render}))
+    session.make_current(scene)
+    sea = next(o for o in scene.objects if o.seawater.is_sea)
+    inputs = shading.surface_node(sea.active_material).inputs
+
+    def colour(name):
+        renderer.render_still(scene, tmp_path / f"{name}.exr")
+        return images.read_image(tmp_path / f"{name}.exr")[4:12, 4:12, :3].reshape(-1, 3).mean(0)
+
+    inputs["Floor Depth"].default_value = 3.0
+    explicit = colour("explicit")
+    inputs["Floor Depth"].default_value = 0.0
+    sea.seawater.depth = 3.0  # the panel's edit reaches the shader
+    assert np.allclose(colour("automatic"), explicit, rtol=1e-3, atol=1e-5)
+    sea.seawater.depth = 200.0
+    deep = colour("deep")
+    assert deep[0] < 0.01 * explicit[0], (deep, explicit)  # red: exp(-0.34 x 197 m) more absorbed

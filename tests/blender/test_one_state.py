@@ -34,7 +34,31 @@ def material_state(obj):
         ]
         layers.append((tuple(round(c, 9) for c in mapping.inputs["Scale"].default_value), sorted(drivers)))
     foam = nt.nodes[shading.FOAM_TEXTURE].inputs["Scale"].default_value
-    return {"layers": layers, "foam": round(foam, 9), "image": (tuple(img.size), pixels.tobytes())}
+    return {
+        "layers": layers,
+        "foam": round(foam, 9),
+        "image": (tuple(img.size), pixels.tobytes()),
+        "surface": surface_state(obj.active_material),
+    }
+
+
+def rounded(value):
+    return tuple(round(c, 6) for c in value) if hasattr(value, "__len__") else round(float(value), 6)
+
+
+def surface_state(material):
+    """Every input of the surface group, the map's strength and gain, what feeds each output."""
+    nt = material.node_tree
+    group = shading.surface_node(material)
+    inputs = {i.name: rounded(i.default_value) for i in group.inputs if hasattr(i, "default_value")}
+    feeds = {
+        (out.name, socket.name): sorted(link.from_socket.name for link in socket.links)
+        for out in (nt.nodes[name] for name in shading.OUTPUTS.values())
+        for socket in out.inputs
+    }
+    gain = nt.nodes[shading.DETAIL_GAIN].outputs["Value"].default_value
+    strength = nt.nodes["Detail Normal Map"].inputs["Strength"].default_value
+    return {"inputs": inputs, "feeds": feeds, "gain": round(gain, 6), "strength": round(strength, 6)}
 
 
 @pytest.mark.parametrize(
@@ -60,6 +84,38 @@ def test_an_edit_reaches_the_material_like_a_fresh_sea(scene, field, value):
     assert after == material_state(fresh)
     assert after != before  # the edit changed something the material shows
     assert np.array_equal(sea_object.evaluated_positions(edited), sea_object.evaluated_positions(fresh))
+
+
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [
+        ("ior", 1.5),
+        ("roughness", 0.2),
+        ("ks", 1.2),
+        ("water_color", (0.1, 0.2, 0.3)),
+        ("absorption", (0.2, 0.1, 0.05)),
+        ("floor_depth", 7.0),
+        ("volume", False),
+        ("reflection", False),
+        ("refraction", False),
+        ("specular", False),
+        ("normal_map", False),
+        ("normal_map_strength", 0.4),
+        ("foam", False),
+    ],
+)
+def test_a_shading_edit_equals_a_fresh_material(scene, key, value):
+    """A preset's or scene file's shading value set on a made material (apply_shading) gives what
+    a material made with it has: every surface input, the map's share of the slopes, the wiring."""
+    edited = make_sea(scene, BASE)
+    before = surface_state(edited.active_material)
+    shading.apply_shading(edited.active_material, {key: value}, only={key})
+    fresh = sea_object.create_sea(
+        scene.collection, BASE, material=shading.sea_material(BASE, shading={key: value}, scene=scene)
+    )
+    after = surface_state(edited.active_material)
+    assert after == surface_state(fresh.active_material)
+    assert after != before
 
 
 def location_at(obj, frame):

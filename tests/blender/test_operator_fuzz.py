@@ -137,17 +137,26 @@ def test_every_sea_setting_at_invalid_values_keeps_the_last_good_sea(sea, reliab
 
 def test_saved_presets_round_trip(sea, reliability):
     """An artist saves a preset, changes the sea, picks the preset again; odd names are refused or sanitised."""
+    from seawater_addon.blender.look import shading
     from seawater_addon.blender.ui import ops_presets
 
+    surface = shading.surface_node(sea.active_material).inputs  # the Shading panel's fields
     sea.seawater.wind_speed, sea.seawater.seed = 13.5, 77
+    surface["Water Color"].default_value = (0.3, 0.2, 0.1, 1.0)
+    surface["Roughness"].default_value, surface["Reflection"].default_value = 0.25, 0.0
     assert bpy.ops.seawater.add_sea_preset(name="My Windy Sea") == {"FINISHED"}
     # tests/conftest.py points BLENDER_USER_RESOURCES at a temporary folder
     folder = bpy.utils.user_resource("SCRIPTS", path="presets/" + ops_presets.SUBDIR)
     files = [f for f in os.listdir(folder) if f.endswith(".py")]
     assert files == ["My_Windy_Sea.py"]
     sea.seawater.wind_speed, sea.seawater.seed = 4.0, 1
+    surface["Water Color"].default_value = (0.0, 0.0, 0.0, 1.0)
+    surface["Roughness"].default_value, surface["Reflection"].default_value = 0.0, 1.0
     bpy.ops.script.execute_preset(filepath=f"{folder}/{files[0]}", menu_idname="SEAWATER_MT_sea_presets")
     assert sea.seawater.wind_speed == pytest.approx(13.5) and sea.seawater.seed == 77
+    # the shading comes back too, as the built-in presets bring their colours
+    assert tuple(surface["Water Color"].default_value) == pytest.approx((0.3, 0.2, 0.1, 1.0))
+    assert (surface["Roughness"].default_value, surface["Reflection"].default_value) == pytest.approx((0.25, 0.0))
     # the panel's "-": removes the preset picked last (the menu's label names it)
     assert bpy.ops.seawater.add_sea_preset(remove_active=True) == {"FINISHED"}
     assert [f for f in os.listdir(folder) if f.endswith(".py")] == []

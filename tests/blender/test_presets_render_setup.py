@@ -35,6 +35,19 @@ def test_presets_set_the_sea_and_its_colours(sea, name):
     assert sea_object.evaluated_positions(sea).shape == before.shape
 
 
+def test_tropical_shallows_puts_the_floor_at_the_seas_depth(scene):
+    """The preset's 3 m sea is 3 m deep in the shader too, and the floor follows later depth edits."""
+    assert bpy.ops.seawater.add_sea(extent="PATCH", resolution=8, waves=2) == {"FINISHED"}
+    sea = bpy.context.active_object
+    node = shading.surface_node(sea.active_material)
+    node.inputs["Floor Depth"].default_value = 1000.0  # what materials before the link held
+    assert bpy.ops.seawater.apply_preset(name="tropical_shallows") == {"FINISHED"}
+    assert node.inputs["Floor Depth"].default_value == 0.0  # automatic
+    assert node.inputs["Sea Depth"].default_value == pytest.approx(3.0)
+    sea.seawater.depth = 5.0  # the panel's edit
+    assert node.inputs["Sea Depth"].default_value == pytest.approx(5.0)
+
+
 def test_preset_poll_says_why(scene):
     bpy.context.view_layer.objects.active = None
     assert not bpy.ops.seawater.apply_preset.poll()
@@ -92,3 +105,34 @@ def test_generate_normal_map_operator_defaults_edges_and_files(scene, tmp_path):
     with pytest.raises(RuntimeError, match=r"needs the .blend saved first"):
         bpy.ops.seawater.generate_normal_map()
     s.normal_map_path = ""
+
+
+def test_the_normal_map_panel_shades_a_sphere_that_follows_each_new_map(scene):
+    """Add Sphere shows the panel's map on a sphere at the 3D cursor; generating the map again
+    (other settings, another size) changes what that sphere shows, with no second image."""
+    from seawater_addon.core.normalmap import TexGenSphereNormalMap
+
+    s = scene.seawater
+    s.normal_map_resolution, s.normal_map_bump_radius, s.normal_map_size, s.normal_map_path = 4, 0.3, 32, ""
+    old = bpy.data.images.get("SeaWater Sphere Normal Map")
+    if old is not None:  # an earlier test's map: here the sphere makes the first one
+        bpy.data.images.remove(old)
+    scene.cursor.location = (2.0, -1.0, 0.5)
+    assert bpy.ops.seawater.add_normal_map_sphere() == {"FINISHED"}
+    obj = bpy.context.active_object
+    assert tuple(obj.location) == pytest.approx((2.0, -1.0, 0.5))
+    tex = obj.active_material.node_tree.nodes["Normal Map Image"]
+    assert tex.image.name == "SeaWater Sphere Normal Map"
+
+    def shown():
+        w, h = tex.image.size
+        rgba = np.empty(w * h * 4, np.float32)
+        tex.image.pixels.foreach_get(rgba)
+        return rgba.reshape(h, w, 4)[::-1, :, :3]  # file order, top row first
+
+    assert np.allclose(shown(), TexGenSphereNormalMap(4, 0.3).image(32, 32), atol=1e-6)
+    s.normal_map_resolution, s.normal_map_size = 8, 64
+    assert bpy.ops.seawater.generate_normal_map() == {"FINISHED"}
+    assert tuple(tex.image.size) == (64, 64)
+    assert np.allclose(shown(), TexGenSphereNormalMap(8, 0.3).image(64, 64), atol=1e-6)
+    assert [i.name for i in bpy.data.images if i.name.startswith("SeaWater Sphere")] == ["SeaWater Sphere Normal Map"]

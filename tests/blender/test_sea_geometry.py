@@ -283,3 +283,47 @@ def test_fast_playback_foam_matches_the_nodes_and_is_skipped_when_not_shown(scen
     assert not fast_playback.shows_foam(obj)  # the preview stops paying for foam nobody sees
     scene.frame_set(20)
     assert np.max(np.abs(sea_object.evaluated_positions(prev) - reference(params, 20)[0])) < 1e-4
+
+
+def share_above_mean(obj):
+    """The share of the evaluated surface's horizontal area that lies above the mean level."""
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    ev = obj.evaluated_get(depsgraph)
+    me = ev.to_mesh()
+    try:
+        co = np.empty(len(me.vertices) * 3, np.float64)
+        me.vertices.foreach_get("co", co)
+        me.calc_loop_triangles()
+        tris = np.empty(len(me.loop_triangles) * 3, np.int64)
+        me.loop_triangles.foreach_get("vertices", tris)
+    finally:
+        ev.to_mesh_clear()
+    p = co.reshape(-1, 3)[tris.reshape(-1, 3)]  # (T, 3 corners, xyz)
+    e1, e2 = p[:, 1, :2] - p[:, 0, :2], p[:, 2, :2] - p[:, 0, :2]
+    area = 0.5 * np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
+    return float(area[p[:, :, 2].mean(1) > 0.0].sum() / area.sum())
+
+
+@pytest.mark.parametrize("choppiness", [0.0, 0.9])
+def test_choppiness_sharpens_the_crests_not_the_troughs(scene, choppiness):
+    """Hand-derived for one Gerstner wave h = A cos(theta), offset -lambda A sin(theta) along k:
+    the crest (|theta| < pi/2) spans pi/k - 2 lambda A of each wavelength 2 pi/k, so the surface
+    above the mean covers 1/2 - lambda A k / pi of the area (the troughs the rest: they flatten)."""
+    params = SeaParams(
+        extent="PATCH",
+        tile=True,  # a whole number of wavelengths across the patch
+        waves=1,
+        size=200.0,
+        resolution=512,
+        wind_speed=12.0,
+        min_wavelength=20.0,  # one 22 m wave, steepness A k = 0.10
+        max_wavelength=40.0,
+        choppiness=choppiness,
+        seed=5,
+    )
+    obj = sea_object.create_sea(scene.collection, params)
+    ws = W.make_waves(params)
+    steepness = float(ws.amplitude[0] * ws.k[0])
+    assert choppiness * steepness < 1.0 and steepness > 0.05  # steep, but no wave folds
+    want = 0.5 - choppiness * steepness / np.pi
+    assert share_above_mean(obj) == pytest.approx(want, abs=0.004)  # measured: 0.4999 and 0.4714

@@ -45,3 +45,30 @@ def _foam(scene, obj, frames):
     for f in frames:
         scene.frame_set(f)
         yield sea_object.evaluated_attribute(obj, node_groups.sea.ATTR_FOAM)
+
+
+@pytest.mark.parametrize("wind", [4.0, 14.0])
+def test_a_patch_s_vertex_normals_carry_the_slopes_the_roughness_split_counts(scene, wind):
+    """The automatic roughness leaves to Beckmann what the geometry's normals do not carry; on a
+    patch those are Blender's vertex normals, which lose the waves near the grid's Nyquist
+    (sea_state.geometry_slope_variance). Measured on the evaluated mesh, not assumed."""
+    import bpy
+
+    from seawater_addon.core import sea_state
+    from seawater_addon.core import waves as W
+
+    params = SeaParams(extent="PATCH", size=400.0, resolution=512, wind_speed=wind, seed=3)
+    obj = sea_object.create_sea(scene.collection, params)
+    ev = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    me = ev.to_mesh()
+    try:
+        n = np.empty(len(me.vertices) * 3)
+        me.vertices.foreach_get("normal", n)
+    finally:
+        ev.to_mesh_clear()
+    n = n.reshape(-1, 3)
+    measured = float(np.mean((n[:, 0] ** 2 + n[:, 1] ** 2) / n[:, 2] ** 2))
+    ws = W.make_waves(params)
+    spacing = params.size / (params.resolution - 1)
+    assert measured == pytest.approx(sea_state.geometry_slope_variance(ws, spacing, interpolated=False), rel=0.03)
+    assert measured < 0.75 * sea_state.geometry_slope_variance(ws)  # sum (k A)^2 / 2 overcounts a patch

@@ -8,7 +8,7 @@ pytestmark = pytest.mark.slow
 
 def test_undo_and_redo_after_every_operator(root, tmp_path, reliability):
     steps = run_check("undo_check.py", cwd=tmp_path)
-    assert len(steps) == 8
+    assert len(steps) == 9
     for s in steps:
         assert s["changed"], f"{s['step']} changed nothing, so undo proves nothing"
         assert s["undo_diff"] == [], f"undo after {s['step']} left {s['undo_diff']} changed"

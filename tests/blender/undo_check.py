@@ -88,6 +88,7 @@ STEPS = [  # (label, action): what an artist does from the panel, in order
     ),
     ("seawater.setup_render EEVEE", lambda: bpy.ops.seawater.setup_render("EXEC_DEFAULT", True, engine="EEVEE")),
     ("seawater.generate_normal_map", lambda: bpy.ops.seawater.generate_normal_map("EXEC_DEFAULT", True)),
+    ("seawater.add_normal_map_sphere", lambda: bpy.ops.seawater.add_normal_map_sphere("EXEC_DEFAULT", True)),
 ]
 
 session.start()

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from seawater_addon.core import waves as W
-from seawater_addon.core.caustics import caustics, transmitted_fraction
+from seawater_addon.core.caustics import caustics
 from seawater_addon.core.params import ParameterError, SeaParams
 
 TILE = 32.0
@@ -43,10 +43,37 @@ def test_energy_is_conserved():
             seed=2,
         )
     )
-    sun = (0.3, 0.2, 0.93)
+    sun = np.array([0.3, 0.2, 0.93])
     img = caustics(ws, TILE, 1.3, sun, depth=4.0, size=128, chop=0.5)
     assert img.std() > 0.05  # a real caustic pattern
-    assert img.mean() == pytest.approx(transmitted_fraction(ws, TILE, 1.3, sun, chop=0.5, n=256), rel=0.01)
+    # Hand-derived: a periodic surface passes the flux of its mean plane (the Jacobian of a periodic
+    # displacement averages to 1 and the slopes to 0), less the reflected share, here Schlick's
+    # F at the flat surface's cos_i = L_z (the slopes change F by under 0.1%).
+    cos_i = sun[2] / np.linalg.norm(sun)
+    f0 = ((1.333 - 1.0) / (1.333 + 1.0)) ** 2
+    assert img.mean() == pytest.approx(1.0 - (f0 + (1.0 - f0) * (1.0 - cos_i) ** 5), rel=0.01)
+
+
+def test_a_gentle_wave_focuses_under_its_crests_as_a_lens_does():
+    """Hand-derived, paraxial: under h = A cos(k x) a vertical sun ray leaves the surface tilted by
+    (1 - 1/n) A k sin(k x) and lands at x_f = x - d (1 - 1/n) A k sin(k x), so the floor's light is
+    (1 - F0) / (1 - (d / f) cos(k x)) at x_f, with focal depth f = 1 / ((1 - 1/n) A k^2). Half way to the
+    focus, crests give twice the light and troughs two thirds. (Were the sign wrong, the
+    troughs would focus.)"""
+    amplitude, n = 0.05, 1.333
+    ws = lattice_wave(amplitude=amplitude)
+    k = ws.k[0]
+    focal = 1.0 / ((1.0 - 1.0 / n) * amplitude * k * k)
+    size = 256
+    img = caustics(ws, TILE, 0.0, (0.0, 0.0, 1.0), depth=0.5 * focal, size=size, oversample=8)
+    profile = img.mean(0)  # along x: the wave runs along +x
+    x = -TILE / 2 + (np.arange(size) + 0.5) * TILE / size
+    t = 1.0 - ((n - 1.0) / (n + 1.0)) ** 2
+    fine = np.linspace(-TILE, TILE, 200_001)  # the surface point each floor point's light came from
+    source = np.interp(x, fine - 0.5 * np.sin(k * fine) / k, fine)
+    want = t / (1.0 - 0.5 * np.cos(k * source))
+    assert np.allclose(profile, want, rtol=0.02), np.abs(profile / want - 1).max()
+    assert profile[np.cos(k * x) > 0.99].mean() > 2.5 * profile[np.cos(k * x) < -0.99].mean()  # crests focus
 
 
 def test_the_pattern_moves_with_the_waves():

@@ -93,6 +93,25 @@ def test_cook_torrance_at_the_mirror_direction():
     assert (F, G) == (pytest.approx(f0), 1.0)
 
 
+def test_cook_torrance_off_the_mirror_direction():
+    # Hand-derived, N up, V 20 degrees to one side, L 80 degrees to the other: H lies 30 degrees
+    # from N, so N.H = cos 30, V.H = L.H = cos 50, N.V = cos 20, N.L = cos 80. F is Schlick's at
+    # V.H (not N.H), D Beckmann's at N.H, and G the light's masking 2 (N.H)(N.L)/(V.H) = 0.468.
+    c = lambda deg: math.cos(math.radians(deg))  # noqa: E731
+    n = np.array([0.0, 0.0, 1.0])
+    v = np.array([-math.sin(math.radians(20)), 0.0, c(20)])
+    light = np.array([math.sin(math.radians(80)), 0.0, c(80)])
+    m, ks, E = 0.3, 1.0, 2.0
+    spec, F, D, G = O.cook_torrance(n, v, light, m, 1.0, WATER, ks, E)
+    f0 = ((1 - WATER) / (1 + WATER)) ** 2
+    want_f = f0 + (1 - f0) * (1 - c(50)) ** 5
+    want_d = math.exp(-(math.tan(math.radians(30)) ** 2) / m**2) / (math.pi * m**2 * c(30) ** 4)
+    want_g = 2 * c(30) * c(80) / c(50)
+    assert (F, D, G) == (pytest.approx(want_f), pytest.approx(want_d), pytest.approx(want_g))
+    assert want_g < 1.0  # the masking branch, not the unmasked 1
+    assert spec == pytest.approx(ks * want_f / math.pi * want_d * want_g / (c(20) * c(80)) * c(80) * E)
+
+
 def test_cook_torrance_is_dark_when_the_light_is_below_the_surface():
     n = np.array([0.0, 0.0, 1.0])
     spec, *_ = O.cook_torrance(n, unit(30.0) * -1, np.array([0.0, 0.6, -0.8]), 0.3, 1.0, WATER, 1.0, 1.0)
@@ -123,3 +142,17 @@ def test_a_normal_that_would_reflect_below_the_surface_is_bent_just_enough():
             assert np.dot(r, ng) == pytest.approx(0.01, abs=1e-6) and abs(got[1]) < 1e-12
         else:
             assert got == pytest.approx(n)  # a normal that already works is left alone
+
+
+@pytest.mark.parametrize("elevation", [90.0, 70.0, 30.0, 5.0])
+def test_the_suns_way_down_follows_snell_and_beer_lambert(elevation):
+    """Hand-derived: the sun at elevation e refracts to theta_t with sin theta_t = cos e / n, and
+    each channel keeps exp(-a d / cos theta_t) of its light over d metres down."""
+    n, d, a = 1.333, 3.0, np.array([0.34, 0.0565, 0.0092])
+    e = np.radians(elevation)
+    L = np.array([np.cos(e), 0.0, np.sin(e)]) * 2.0  # any length: only its direction counts
+    theta_t = np.arcsin(np.cos(e) / n)
+    want = np.exp(-a * d / np.cos(theta_t))
+    assert O.sun_transmittance(L, d, n, a) == pytest.approx(want, rel=1e-9)
+    if elevation == 90.0:  # straight down: the path is the depth
+        assert O.sun_transmittance(L, d, n, a) == pytest.approx(np.exp(-a * d))

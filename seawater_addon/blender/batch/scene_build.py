@@ -5,16 +5,16 @@ from __future__ import annotations
 
 import math
 import sys
-from typing import Any, cast
+from typing import cast
 
 import bpy
 from mathutils import Vector
 
 from ...core.scene_file import SceneSpec
 from .. import compat
-from ..look import shading, sphere
+from ..look import floor, shading, sphere
 from ..look.node_build import new_node
-from ..sea import camera_follow, caustics_floor, sea_object
+from ..sea import camera_follow, caustics_floor, sea_object, sun_link
 from . import render_setup
 
 
@@ -81,9 +81,11 @@ def _fill(scene, spec: SceneSpec):
             )
     scene.seawater.sun = sun  # the artist's link: it wires the sea's highlight (sun_link)
     if spec.floor["enabled"]:
-        floor = _floor(scene, spec)
+        floor_obj = _floor(scene, spec, sea)
         if spec.floor["caustics"] and sea is not None:  # the floor's light is focused by the sea
-            caustics_floor.attach(scene, floor, sea, spec.floor["caustics_tile"], spec.floor["caustics_size"])
+            caustics_floor.attach(scene, floor_obj, sea, spec.floor["caustics_tile"], spec.floor["caustics_size"])
+        if sea is not None:  # EEVEE shows this floor through the water without leaving the frame
+            floor.show_floor(sea, floor_obj)
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
     render_setup.configure(
@@ -98,15 +100,14 @@ def _fill(scene, spec: SceneSpec):
     return scene
 
 
-def _floor(scene, spec: SceneSpec):
-    """A flat sandy floor under the sea (what refraction and caustics land on)."""
+def _floor(scene, spec: SceneSpec, sea):
+    """A flat sandy floor under the sea (what refraction and caustics land on), lit through the
+    sea's water by the scene's sun."""
     half = spec.sea.size / 2.0
     me = bpy.data.meshes.new(spec.name + " Floor")
     me.from_pydata([(-half, -half, 0), (half, -half, 0), (half, half, 0), (-half, half, 0)], [], [(0, 1, 2, 3)])
-    mat = compat.new_material(spec.name + " Floor")
-    bsdf: Any = mat.node_tree.nodes["Principled BSDF"]  # Any: its sockets are typed as the base class
-    bsdf.inputs["Base Color"].default_value = (*spec.floor["color"], 1.0)
-    bsdf.inputs["Roughness"].default_value = 0.9
+    mat = floor.floor_material(spec.name + " Floor", spec.floor["color"], sea)
+    floor.follow_sun(mat, sun_link.linked_sun(scene))
     me.materials.append(mat)
     obj = bpy.data.objects.new(spec.name + " Floor", me)
     obj.location.z = -spec.floor["depth"]

@@ -161,12 +161,12 @@ def mark_non_color(img):
 def data_image_from_pixels(name, pixels):
     """A packed-in-memory bpy image (non-colour float) from (H, W, 3) pixels in file order."""
     h, w, _ = pixels.shape
-    img = bpy.data.images.get(name)
-    if img is None or tuple(img.size) != (w, h):
-        if img is not None:
-            bpy.data.images.remove(img)
+    img = bpy.data.images.get((name, None))  # never a library's image
+    if img is None:
         img = bpy.data.images.new(name, w, h, alpha=False, float_buffer=True, is_data=True)
-    mark_non_color(img)  # before the pixels: changing it regenerates them
+    mark_non_color(img)  # before the size and pixels: setting it reloads the packed buffer
+    if tuple(img.size[:]) != (w, h):  # pyright: ignore[reportIndexIssue]  the stubs' bpy_prop_array lacks __getitem__
+        img.scale(w, h)  # resized in place: the textures using it keep it
     rgba = np.ones((h, w, 4), np.float32)
     rgba[..., :3] = pixels[::-1]  # Blender stores rows bottom-up
     # Any buffer will do, not only a Sequence; the 4.5 and 5.0 stubs type pixels as a float.

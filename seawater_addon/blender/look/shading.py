@@ -159,6 +159,9 @@ def derive_material(material, sea: SeaParams, scene):
         for axis, rate in enumerate(layer.uv_per_second):
             _time_driver(loc, axis, -rate, sea, scene)
     nt.nodes[FOAM_TEXTURE].inputs["Scale"].default_value = sea.size / FOAM_TEXTURE_SIZE
+    group = nt.nodes[GROUP_NODE]
+    if "Sea Depth" in group.inputs:  # a Floor Depth of 0 puts the floor at the sea's depth
+        group.inputs["Sea Depth"].default_value = sea.depth
     s = sea_state.slopes(sea, W.make_waves_cached(sea), tile, size)
     material[SLOPES] = (s.total, s.geometry, s.map_band)
     _apply_slopes(material)
@@ -386,11 +389,10 @@ _SUN_AXIS = (
 )
 
 
-def follow_sun(material, sun):
-    """Drive the surface's sun inputs from ``sun``: direction (its +Z axis), strength, colour."""
-    node = surface_node(material)
+def drive_sun_direction(socket, sun):
+    """Drive a vector socket with ``sun``'s +Z axis (the direction towards the sun)."""
     for i in range(3):
-        fc = node.inputs["Sun Direction"].driver_add("default_value", i)
+        fc = socket.driver_add("default_value", i)
         drv = fc.driver
         drv.type = "SCRIPTED"
         for name, channel in (("a", "ROT_X"), ("b", "ROT_Y"), ("c", "ROT_Z")):
@@ -403,8 +405,15 @@ def follow_sun(material, sun):
             t.transform_space = "WORLD_SPACE"
             t.rotation_mode = "XYZ"
         drv.expression = _SUN_AXIS[i]
-        _prop_driver(node.inputs["Sun Color"], i, sun, f"data.color[{i}]")
-    _prop_driver(node.inputs["Sun Irradiance"], None, sun, "data.energy")
+
+
+def follow_sun(material, sun):
+    """Drive the surface's sun inputs from ``sun``: direction (its +Z axis), strength, colour."""
+    node = surface_node(material)
+    drive_sun_direction(node.inputs["Sun Direction"], sun)
+    for i in range(3):
+        prop_driver(node.inputs["Sun Color"], i, sun, f"data.color[{i}]")
+    prop_driver(node.inputs["Sun Irradiance"], None, sun, "data.energy")
     # The highlight is the material's Eq. 5; keep the lamp out of glossy rays (Cycles)
     # and out of specular lighting (EEVEE) so it is not counted twice (release_sun undoes it).
     if TAKEN not in sun:
@@ -424,14 +433,15 @@ def release_sun(sun):
     del sun[TAKEN]
 
 
-def _prop_driver(socket, index, obj, path):
+def prop_driver(socket, index, owner, path, id_type="OBJECT"):
+    """Drive ``socket.default_value[index]`` (or the whole value) with ``owner``'s ``path``."""
     fc = socket.driver_add("default_value", index) if index is not None else socket.driver_add("default_value")
     drv = fc.driver
     drv.type = "AVERAGE"
     var = drv.variables.new()
     var.type = "SINGLE_PROP"
-    var.targets[0].id_type = "OBJECT"
-    var.targets[0].id = obj
+    var.targets[0].id_type = id_type
+    var.targets[0].id = owner
     var.targets[0].data_path = path
     return fc
 

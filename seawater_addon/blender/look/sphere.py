@@ -52,9 +52,11 @@ def normal_map_material(name, image, color=(0.8, 0.8, 0.8)):
     return mat
 
 
-def add_sphere(collection, settings, name="Normal Map Sphere"):
-    gen = TexGenSphereNormalMap(settings["resolution"], settings["bump_radius"])
-    image = images.data_image_from_pixels(f"{name} Map", gen.image(settings["size"], settings["size"]))
+def add_sphere(collection, settings, name="Normal Map Sphere", image=None):
+    """A sphere shaded with ``image``, or with a map made from ``settings`` (the scene file's)."""
+    if image is None:
+        gen = TexGenSphereNormalMap(settings["resolution"], settings["bump_radius"])
+        image = images.data_image_from_pixels(f"{name} Map", gen.image(settings["size"], settings["size"]))
     me = uv_sphere_mesh(name, settings["radius"])
     me.materials.append(normal_map_material(name, image, settings["color"]))
     obj = bpy.data.objects.new(name, me)

@@ -21,9 +21,10 @@ from bpy.app.handlers import persistent
 from ...core import waves as W
 from ...core.caustics import caustics
 from ...core.params import SHADING, ParameterError, SeaParams
+from ...node_library import node_groups
+from ..look import floor as floor_look
 from ..look import images, shading
 from ..look.node_build import new_node
-from ..look.shading import input_socket, output_socket
 from . import sea_object, sun_link
 
 KEY = "seawater_caustics"
@@ -53,15 +54,16 @@ def attach(scene, floor, sea, tile=16.0, size=256):
     ``sea`` (a link: its settings and its material's IOR and absorption as they are now) and
     the scene's linked sun (Scene.seawater.sun; no sun, no caustics).
 
-    The image also carries the water's absorption on the sun's way down (Beer-Lambert per RGB
-    channel along the mean refracted sun ray); the view's way up is the sea material's.
+    The image carries the focusing only; the floor's material (look.floor) multiplies in its
+    albedo and the water's absorption on the sun's way down, and the sea's the view's way up.
     """
+    mat = floor.active_material
+    group = floor_look.floor_node(mat)
+    if group is None:
+        raise ParameterError(f"caustics: {floor.name!r} has no sea floor material (look.floor.floor_material)")
     img = bpy.data.images.new(floor.name + " Caustics", size, size, float_buffer=True, is_data=True)
     images.mark_non_color(img)
-    mat = floor.active_material
     nt = mat.node_tree
-    bsdf = nt.nodes["Principled BSDF"]
-    albedo = tuple(bsdf.inputs["Base Color"].default_value)
     coords = new_node(nt, "ShaderNodeTexCoord")
     mapping = new_node(nt, "ShaderNodeMapping")
     mapping.inputs["Scale"].default_value = (1.0 / tile, 1.0 / tile, 1.0)
@@ -70,15 +72,9 @@ def attach(scene, floor, sea, tile=16.0, size=256):
     tex.name = "Caustics"
     tex.image = img
     tex.extension = "REPEAT"
-    mix = new_node(nt, "ShaderNodeMix")
-    mix.data_type = "RGBA"
-    mix.blend_type = "MULTIPLY"
-    input_socket(mix, "Factor_Float").default_value = 1.0
-    input_socket(mix, "A_Color").default_value = albedo
     nt.links.new(coords.outputs["Object"], mapping.inputs["Vector"])
     nt.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
-    nt.links.new(tex.outputs["Color"], input_socket(mix, "B_Color"))
-    nt.links.new(output_socket(mix, "Result_Color"), bsdf.inputs["Base Color"])
+    nt.links.new(tex.outputs["Color"], group.inputs["Caustics"])
     floor.seawater.caustics_of = sea  # pyright: ignore[reportAttributeAccessIssue]  registered by props
     floor[KEY] = json.dumps({"tile": tile, "size": size, "image": img.name})  # the floor's own settings
     update(floor, scene)
@@ -121,7 +117,9 @@ def pixels(floor, scene):
         chop=sea.choppiness,
         ior=ior,
     )
-    rgba[..., :3] = intensity[..., None] * np.exp(-absorption * sun_path(L, depth, ior))
+    rgba[..., :3] = intensity[..., None]
+    if floor_look.floor_node(floor.active_material) is None:  # a floor from before its material took it
+        rgba[..., :3] *= node_groups.optics.sun_transmittance(L, depth, ior, absorption)
     return rgba
 
 
@@ -170,12 +168,6 @@ def bake_sequence(scene, folder) -> list:
         iu.use_auto_refresh, iu.use_cyclic = True, False
         img.reload()
     return written
-
-
-def sun_path(L, depth, ior):
-    """Length of the sun's refracted ray from a flat surface down to ``depth`` (Snell)."""
-    sin_t = np.sqrt(max(0.0, 1.0 - L[2] ** 2 / np.dot(L, L))) / ior
-    return depth / np.sqrt(1.0 - sin_t**2)
 
 
 @persistent

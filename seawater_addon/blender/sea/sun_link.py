@@ -11,7 +11,7 @@ from typing import cast
 
 import bpy
 
-from ..look import shading
+from ..look import floor, shading
 
 HIGHLIGHT_INPUTS = ("Sun Direction", "Sun Color", "Sun Irradiance")
 WIRED = "seawater_sun_wired"  # on the scene: its sea materials follow a sun
@@ -70,6 +70,8 @@ def wire(scene):
         unfollow(material)
         if sun is not None:
             shading.follow_sun(material, sun)
+    for material in {o.active_material for o in scene.objects if floor.floor_node(o.active_material) is not None}:
+        floor.follow_sun(material, sun)  # the sun's way down to the floor
     scene[WIRED] = sun is not None
 
 

@@ -6,7 +6,8 @@ import numpy as np
 
 from ...core.normalmap import TexGenSphereNormalMap
 from ...core.params import ParameterError
-from ..look import images
+from ..look import images, sphere
+from . import ops_sea
 
 IMAGE_NAME = "SeaWater Sphere Normal Map"
 
@@ -103,4 +104,35 @@ class SEAWATER_OT_generate_normal_map(bpy.types.Operator):
         wm.progress_end()
 
 
-classes = (SEAWATER_OT_generate_normal_map,)
+class SEAWATER_OT_add_normal_map_sphere(bpy.types.Operator):
+    """Add a sphere at the 3D cursor shaded with the panel's last generated normal map, made now if \
+there is none (the paper's Figures 3-4); generating the map again updates the sphere"""
+
+    bl_idname = "seawater.add_normal_map_sphere"
+    bl_label = "Add Normal Map Sphere"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return ops_sea.can_add(cls, context, "a sphere")
+
+    def execute(self, context):
+        image = bpy.data.images.get((IMAGE_NAME, None))
+        if image is None:  # no map yet: make one from the panel's settings, kept in the .blend
+            s = context.scene.seawater  # pyright: ignore[reportAttributeAccessIssue]  registered by props
+            try:
+                image = generate(s.normal_map_resolution, s.normal_map_bump_radius, s.normal_map_size)
+            except ParameterError as e:
+                self.report({"ERROR"}, str(e))
+                return {"CANCELLED"}
+        settings = {"radius": 1.0, "location": context.scene.cursor.location.copy(), "color": (0.8, 0.8, 0.8)}
+        obj = sphere.add_sphere(context.collection, settings, "SeaWater Normal Map Sphere", image=image)
+        for o in context.selected_objects:
+            o.select_set(False)
+        obj.select_set(True)
+        context.view_layer.objects.active = obj
+        self.report({"INFO"}, f"Added {obj.name}, shaded with {image.name}")
+        return {"FINISHED"}
+
+
+classes = (SEAWATER_OT_generate_normal_map, SEAWATER_OT_add_normal_map_sphere)

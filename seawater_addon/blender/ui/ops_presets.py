@@ -58,16 +58,42 @@ class SEAWATER_MT_sea_presets(bpy.types.Menu):
         bpy.types.Menu.draw_preset(self, context)  # the artist's saved presets
 
 
+# What a saved preset holds: the sea's settings but its grid, and the Shading panel's values.
+SAVED_SEA = tuple(s.name for s in SEA_SPECS if s.name not in ("resolution", "size"))
+
+
+def preset_lines(obj):
+    """The Python a saved preset runs (Blender's preset format): the sea's settings, then, on a sea
+    with the sea material, the Shading panel's inputs (as the built-in presets set colours)."""
+    lines = ["import bpy", "sea = bpy.context.active_object.seawater"]
+    lines += [f"sea.{name} = {getattr(obj.seawater, name)!r}" for name in SAVED_SEA]
+    node = shading.surface_node(obj.active_material)
+    if node is not None:
+        lines += [
+            "material = bpy.context.active_object.active_material",
+            "tree = material.node_tree if material else None",
+            f"surface = tree.nodes.get({shading.GROUP_NODE!r}) if tree else None",
+            "if surface is not None:",
+        ]
+        for name in shading.PANEL_INPUTS:
+            value = node.inputs[name].default_value
+            value = tuple(value) if hasattr(value, "__len__") else value
+            lines.append(f"    surface.inputs[{name!r}].default_value = {value!r}")
+    return "\n".join(lines) + "\n"
+
+
 class SEAWATER_OT_add_sea_preset(sea_object.ActiveSeaPoll, AddPresetBase, bpy.types.Operator):
-    """Save the active sea's settings as a preset (or remove one)"""
+    """Save the active sea's settings and shading as a preset (or remove one)"""
 
     bl_idname = "seawater.add_sea_preset"
     bl_label = "Add Sea Preset"
     preset_menu = "SEAWATER_MT_sea_presets"
     preset_subdir = SUBDIR
-    preset_defines = ["sea = bpy.context.active_object.seawater"]
-    preset_values = [f"sea.{s.name}" for s in SEA_SPECS if s.name not in ("resolution", "size")]
     poll_message = "Select a sea to save its settings"
+
+    def add(self, context, filepath):  # AddPresetBase writes the file through this when it exists
+        with open(filepath, "w", encoding="utf-8") as f:
+            f.write(preset_lines(context.active_object))
 
 
 classes = (SEAWATER_OT_apply_preset, SEAWATER_MT_sea_presets, SEAWATER_OT_add_sea_preset)

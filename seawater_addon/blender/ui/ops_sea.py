@@ -10,6 +10,17 @@ from ..sea import camera_follow, derive, floating, sea_object, sun_link
 from .props import blender_property
 
 
+def can_add(cls, context, what):
+    """An add operator's poll: Object Mode and an editable active collection, or say why not."""
+    if context.mode != "OBJECT":
+        cls.poll_message_set(f"Switch to Object Mode to add {what}")
+        return False
+    if context.collection is None or context.collection.library is not None:
+        cls.poll_message_set("The active collection is linked from a library and cannot be edited")
+        return False
+    return True
+
+
 class SEAWATER_OT_add_sea(bpy.types.Operator):
     """Add a sea: a grid displaced by ocean-spectrum waves (Geometry Nodes)"""
 
@@ -28,13 +39,7 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if context.mode != "OBJECT":
-            cls.poll_message_set("Switch to Object Mode to add a sea")
-            return False
-        if context.collection is None or context.collection.library is not None:
-            cls.poll_message_set("The active collection is linked from a library and cannot be edited")
-            return False
-        return True
+        return can_add(cls, context, "a sea")
 
     def execute(self, context):
         scene = context.scene

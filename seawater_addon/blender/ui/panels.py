@@ -110,7 +110,9 @@ class SEAWATER_PT_normal_map(_SeaWaterPanel, bpy.types.Panel):
         layout.prop(s, "normal_map_size")
         layout.prop(s, "normal_map_path")
         layout.prop(s, "normal_map_overwrite")
-        layout.operator("seawater.generate_normal_map", icon="IMAGE_DATA")
+        row = layout.row(align=True)
+        row.operator("seawater.generate_normal_map", icon="IMAGE_DATA")
+        row.operator("seawater.add_normal_map_sphere", text="Add Sphere", icon="MESH_UVSPHERE")
 
 
 class SEAWATER_PT_shading(_SeaWaterPanel, bpy.types.Panel):
@@ -133,6 +135,9 @@ class SEAWATER_PT_shading(_SeaWaterPanel, bpy.types.Panel):
             if name == "Roughness" and node.inputs[name].default_value == 0 and "Auto Slope Variance" in node.inputs:
                 m = node.inputs["Auto Slope Variance"].default_value ** 0.5
                 layout.label(text=f"Automatic: m = {m:.3f} (Cox and Munk's slopes for the wind)", icon="INFO")
+            if name == "Floor Depth" and node.inputs[name].default_value == 0 and "Sea Depth" in node.inputs:
+                depth = node.inputs["Sea Depth"].default_value
+                layout.label(text=f"Automatic: the sea's depth, {depth:g} m", icon="INFO")
 
 
 class SEAWATER_PT_lighting(_SeaWaterPanel, bpy.types.Panel):
