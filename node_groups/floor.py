@@ -32,7 +32,7 @@ INPUTS = (
     ("Water Level", "FLOAT", 0.0, -1e6, 1e6),
     ("Position", "VECTOR", (0.0, 0.0, 0.0)),  # the floor point shaded, world space
 )
-OUTPUTS = (("Color", "COLOR"), ("Sun Transmittance", "COLOR"))
+OUTPUTS = (("Color", "COLOR"),)
 
 
 def ensure():
@@ -53,7 +53,6 @@ def _build(tree):
     color = inp("Albedo", True) * inp("Caustics", True) * down
     gout = b.node("NodeGroupOutput", depth=b.depth(color) + 1)
     b.link(color.socket, gout.inputs["Color"])
-    b.link(down.socket, gout.inputs["Sun Transmittance"])
 
 
 HIT_NAME = "SeaWater Floor Hit"
