@@ -1,11 +1,13 @@
 """Baking a sea: the baked surface is the live one, it plays from a saved file, and a
 bake that cannot be kept is refused before anything is written."""
 
+import math
+
 import bpy
 import numpy as np
 import pytest
 
-from seawater_addon.blender.sea import sea_bake, sea_object
+from seawater_addon.blender.sea import camera_follow, sea_bake, sea_object
 from seawater_addon.core import bake_plan
 from seawater_addon.core.params import ParameterError, SeaParams
 
@@ -54,7 +56,7 @@ def test_a_packed_bake_plays_from_the_saved_file(scene, sea, tmp_path):
     path = tmp_path / "baked.blend"
     bpy.data.libraries.write(str(path), {sea})  # the sea and what it uses, not the session's other tests
     size = path.stat().st_size
-    assert size < bake_plan.bake_bytes(24, 6) + 2 * 2**20  # the estimate bounds the bake (+ the file)
+    assert size < bake_plan.bake_bytes(24 * 24, 6) + 2 * 2**20  # the estimate bounds the bake (+ the file)
     bpy.ops.seawater.free_bake()
     # the file's copy of the sea, appended: its bake comes with it, packed in the modifier
     with bpy.data.libraries.load(str(path)) as (_src, dst):
@@ -74,14 +76,14 @@ def test_bakes_that_cannot_be_kept_are_refused(scene, sea):
         bpy.ops.seawater.bake_sea()
     assert not sea_bake.is_baked(sea)
     with pytest.raises(ParameterError, match=r"directory: expected .* free"):
-        bake_plan.check_bake(1024, 1, 250, "DISK", free_bytes=2**20)
+        bake_plan.check_bake(1024 * 1024, 1, 250, "DISK", free_bytes=2**20)
     with pytest.raises(ParameterError, match=r"frame range: expected first <= last"):
         bake_plan.check_bake(64, 10, 5, "PACKED")
 
 
 def test_the_estimate_is_a_bound_on_a_measured_bake():
     # 1025^2 vertices, 12 frames, choppy: 248 MB measured in a packed .blend (docs/benchmarks.md)
-    assert 248e6 <= bake_plan.bake_bytes(1025, 12) <= 2 * 248e6
+    assert 248e6 <= bake_plan.bake_bytes(1025 * 1025, 12) <= 2 * 248e6
 
 
 def test_a_disk_bake_writes_into_the_chosen_folder_and_plays_the_live_sea(scene, sea, tmp_path):
@@ -103,3 +105,58 @@ def test_free_bake_on_an_unbaked_sea_says_there_is_nothing_to_free(sea):
     assert not sea_bake.is_baked(sea)
     with pytest.raises(RuntimeError, match="has no bake to free"):
         bpy.ops.seawater.free_bake()
+
+
+@pytest.fixture
+def moving_camera(scene):
+    """The scene's camera for a test: 8 m up at frame 1, 30 m up and 40 m on at frame 4."""
+    old = scene.camera, scene.render.resolution_x, scene.render.resolution_y
+    cam = bpy.data.objects.new("Bake Camera", bpy.data.cameras.new("Bake Camera"))
+    scene.collection.objects.link(cam)
+    scene.camera = cam
+    scene.render.resolution_x, scene.render.resolution_y = 160, 90  # small levels: a quick bake
+    cam.rotation_euler = (math.radians(80.0), 0.0, 0.0)
+    for frame, where in ((1, (0.0, 0.0, 8.0)), (4, (40.0, 15.0, 30.0))):
+        cam.location = where
+        cam.keyframe_insert("location", frame=frame)
+    yield cam
+    scene.camera, scene.render.resolution_x, scene.render.resolution_y = old
+    bpy.data.cameras.remove(cam.data)
+
+
+def test_a_horizon_sea_bakes_along_the_camera_s_animation(scene, moving_camera):
+    obj = sea_object.create_sea(scene.collection, SeaParams(extent="HORIZON", waves=6, choppiness=0.6, seed=4))
+    camera_follow.update_inputs(obj, scene)
+    bpy.context.view_layer.objects.active = obj
+    scene.frame_start, scene.frame_end = 1, 4
+    try:
+        live = _live(scene, obj, (1, 3, 4))
+        # The levels follow the camera: frames 1 and 4 are different meshes.
+        assert live[1].shape != live[4].shape or np.abs(live[1] - live[4]).max() > 1.0
+        bound = bake_plan.sea_vertices(sea_object.params_of(obj), camera_follow.pixel_angle(scene, moving_camera))
+        assert max(len(p) for p in live.values()) <= bound  # the estimate's vertex count is a bound
+        assert bpy.ops.seawater.bake_sea() == {"FINISHED"}
+        baked = _live(scene, obj, (1, 3, 4))
+        for f in (1, 3, 4):
+            assert np.array_equal(baked[f], live[f])
+            scene.frame_set(f)
+            assert sea_bake.stale_reason(obj, scene) is None
+        # The camera's path edited after the bake: stale where it moved, not where it did not.
+        moving_camera.location = (80.0, 15.0, 30.0)
+        moving_camera.keyframe_insert("location", frame=4)
+        scene.frame_set(4)
+        assert "camera" in sea_bake.stale_reason(obj, scene)
+        assert np.array_equal(sea_object.evaluated_positions(obj), live[4])  # it still plays the bake
+        scene.frame_set(1)
+        assert sea_bake.stale_reason(obj, scene) is None
+        # Another camera followed: stale at every frame.
+        other = bpy.data.objects.new("Other Camera", bpy.data.cameras.new("Other Camera"))
+        scene.collection.objects.link(other)
+        obj.seawater.camera = other
+        assert "another camera" in sea_bake.stale_reason(obj, scene)
+        obj.seawater.camera = None
+        bpy.data.cameras.remove(other.data)
+    finally:
+        if sea_bake.is_baked(obj):
+            bpy.ops.seawater.free_bake()
+        scene.frame_start, scene.frame_end = 1, 250

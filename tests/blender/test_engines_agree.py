@@ -8,22 +8,14 @@ samples: mean 0.0074, blocks over 0.05: 0.0 %. The bounds below are about twice 
 
 from pathlib import Path
 
-import numpy as np
 import pytest
 
-from seawater_addon.blender.batch import render_setup, renderer, scene_build
+from seawater_addon.blender.batch import figures, render_setup, renderer, scene_build
 from seawater_addon.blender.look import images
+from seawater_addon.core import agreement
 from seawater_addon.core.scene_file import load_scene
 
 pytestmark = pytest.mark.render
-
-MEAN_BOUND = 0.015
-BLOCK_SHARE_BOUND = 0.02
-
-
-def blocks(x, n=5):
-    h, w = x.shape[0] // n * n, x.shape[1] // n * n
-    return x[:h, :w].reshape(h // n, n, w // n, n, -1).mean((1, 3))
 
 
 def test_default_scene_eevee_matches_cycles(root, tmp_path):
@@ -44,8 +36,13 @@ def test_default_scene_eevee_matches_cycles(root, tmp_path):
     assert bpy.context.scene == before
     eevee, cycles = px["EEVEE"], px["CYCLES"]
     assert eevee.std() > 0.05 and cycles.std() > 0.05  # real pictures: sky, sea, highlight
-    mean = np.abs(eevee - cycles).mean()
-    share = (np.abs(blocks(eevee) - blocks(cycles)).max(-1) > 0.05).mean()
-    print(f"EEVEE vs Cycles: mean abs {mean:.4f}, blocks over 0.05: {share:.2%}")
-    assert mean < MEAN_BOUND
-    assert share < BLOCK_SHARE_BOUND
+    measured = agreement.agreement(eevee, cycles)
+    print(f"EEVEE vs Cycles: {measured}")
+    assert measured.within, measured
+    # make figures writes the same measure beside each pair in its contact sheet.
+    row = {"name": "default", "description": "", "images": {"eevee": "EEVEE.png", "cycles": "CYCLES.png"}}
+    row["agreement"] = figures.pair_agreement(Path(tmp_path), row)
+    assert row["agreement"] == measured
+    figures.write_contact_sheet(Path(tmp_path), [row], ("EEVEE", "CYCLES"))
+    assert str(measured) in (Path(tmp_path) / "index.md").read_text()
+    assert str(measured) in (Path(tmp_path) / "index.html").read_text()

@@ -8,7 +8,7 @@ import bpy
 
 from ...core import bake_plan
 from ...core.params import ParameterError
-from ..sea import sea_bake, sea_object
+from ..sea import camera_follow, sea_bake, sea_object
 
 
 def _run_bake_operator(op, obj):
@@ -55,7 +55,8 @@ class SEAWATER_OT_bake_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
                 where = directory or os.path.dirname(bpy.data.filepath)
                 os.makedirs(where, exist_ok=True)
                 free = shutil.disk_usage(where).free
-            need = bake_plan.check_bake(params.resolution, first, last, self.target, free)
+            angle = camera_follow.pixel_angle(scene, camera_follow.followed_camera(obj, scene))
+            need = bake_plan.check_bake(bake_plan.sea_vertices(params, angle), first, last, self.target, free)
         except (ParameterError, OSError) as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
@@ -66,8 +67,9 @@ class SEAWATER_OT_bake_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
         if _run_bake_operator(bpy.ops.object.geometry_node_bake_single, obj) != {"FINISHED"}:
             self.report({"ERROR"}, "Blender's bake did not finish (see the console)")
             return {"CANCELLED"}
-        sea_bake.remember(obj, first, last, self.target)
-        self.report({"INFO"}, f"Baked frames {first}-{last} (up to {need / 2**20:.1f} MiB)")
+        sea_bake.remember(obj, first, last, self.target, sea_bake.camera_path(obj, scene, first, last))
+        along = " along the camera's animation" if obj.seawater.extent == "HORIZON" else ""  # pyright: ignore[reportAttributeAccessIssue]
+        self.report({"INFO"}, f"Baked frames {first}-{last}{along} (up to {need / 2**20:.1f} MiB)")
         return {"FINISHED"}
 
 

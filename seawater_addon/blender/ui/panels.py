@@ -71,8 +71,9 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
         row.operator("seawater.bake_sea", icon="FILE_CACHE")
         if sea_bake.is_baked(obj):
             row.operator("seawater.free_bake", text="", icon="TRASH")
-            if sea_bake.is_stale(obj):
-                layout.label(text="Settings changed since the bake: bake again or free it", icon="ERROR")
+            stale = sea_bake.stale_reason(obj, context.scene)
+            if stale is not None:
+                layout.label(text=f"{stale}: bake again or free it", icon="ERROR")
 
 
 def _automatic_notes(obj):
