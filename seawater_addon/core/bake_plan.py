@@ -18,6 +18,10 @@ from .params import ParameterError, _bytes
 
 BYTES_PER_VERTEX_FRAME = 12 + 3 * 4  # position + seawater_height, _jacobian, _foam (float32)
 BYTES_PER_VERTEX_ONCE = 96  # edges, corners, UVs and faces of a quad grid, generously
+# A horizon sea's mesh is new every frame (its levels move with the camera): each frame stores
+# its topology too, and its custom normals (12), two more floats (8) and its corners' UVs (32).
+# Measured: ~113 bytes per vertex and frame.
+BYTES_PER_HORIZON_VERTEX_FRAME = BYTES_PER_VERTEX_ONCE + BYTES_PER_VERTEX_FRAME + 12 + 8 + 32
 PACKED_MAX = 2 * 2**30  # a bake packed into the .blend lives in memory and in the file
 
 
@@ -38,17 +42,21 @@ def sea_vertices(params, pixel_angle: float) -> int:
     return max(lod.layout(float(h), params.detail, pixel_angle, params.min_wavelength).vertices for h in _HEIGHTS)
 
 
-def bake_bytes(vertices: int, frames: int) -> int:
+def bake_bytes(vertices: int, frames: int, horizon: bool = False) -> int:
     """An upper bound on the bytes a bake of ``frames`` frames of ``vertices`` vertices takes."""
+    if horizon:
+        return vertices * frames * BYTES_PER_HORIZON_VERTEX_FRAME
     return vertices * (BYTES_PER_VERTEX_ONCE + frames * BYTES_PER_VERTEX_FRAME)
 
 
-def check_bake(vertices: int, first: int, last: int, target: str, free_bytes: int | None = None) -> int:
+def check_bake(
+    vertices: int, first: int, last: int, target: str, free_bytes: int | None = None, horizon: bool = False
+) -> int:
     """Refuse a bake that cannot be kept: a reversed frame range, a packed bake over
     PACKED_MAX, a disk bake larger than the free space. Returns the estimate in bytes."""
     if last < first:
         raise ParameterError(f"frame range: expected first <= last, got {first}-{last}")
-    need = bake_bytes(vertices, last - first + 1)
+    need = bake_bytes(vertices, last - first + 1, horizon)
     if target == "PACKED" and need > PACKED_MAX:
         raise ParameterError(
             f"target: expected a packed bake under {_bytes(PACKED_MAX)} (it lives in memory and in the "

@@ -124,7 +124,7 @@ def moving_camera(scene):
     bpy.data.cameras.remove(cam.data)
 
 
-def test_a_horizon_sea_bakes_along_the_camera_s_animation(scene, moving_camera):
+def test_a_horizon_sea_bakes_along_the_camera_s_animation(scene, moving_camera, tmp_path):
     obj = sea_object.create_sea(scene.collection, SeaParams(extent="HORIZON", waves=6, choppiness=0.6, seed=4))
     camera_follow.update_inputs(obj, scene)
     bpy.context.view_layer.objects.active = obj
@@ -136,6 +136,9 @@ def test_a_horizon_sea_bakes_along_the_camera_s_animation(scene, moving_camera):
         bound = bake_plan.sea_vertices(sea_object.params_of(obj), camera_follow.pixel_angle(scene, moving_camera))
         assert max(len(p) for p in live.values()) <= bound  # the estimate's vertex count is a bound
         assert bpy.ops.seawater.bake_sea() == {"FINISHED"}
+        path = tmp_path / "horizon.blend"
+        bpy.data.libraries.write(str(path), {obj})  # the estimate bounds the bake (+ the file)
+        assert path.stat().st_size < bake_plan.bake_bytes(bound, 4, horizon=True) + 2 * 2**20
         baked = _live(scene, obj, (1, 3, 4))
         for f in (1, 3, 4):
             assert np.array_equal(baked[f], live[f])

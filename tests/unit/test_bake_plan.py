@@ -12,6 +12,8 @@ def test_a_patch_bake_counts_its_grid():
     assert bake_plan.sea_vertices(SeaParams(extent="PATCH", resolution=300), 1e-3) == 90_000
     # 100 vertices, 3 frames: 96 bytes once, 24 per frame each (position and three floats).
     assert bake_plan.bake_bytes(100, 3) == 100 * (96 + 3 * 24)
+    # A horizon sea's mesh is new every frame: its topology, normals, UVs come with each one.
+    assert bake_plan.bake_bytes(100, 3, horizon=True) == 100 * 3 * (96 + 24 + 12 + 8 + 32)
 
 
 def test_a_horizon_bake_counts_more_levels_than_any_one_camera_height_needs():

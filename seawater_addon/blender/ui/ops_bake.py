@@ -56,7 +56,9 @@ class SEAWATER_OT_bake_sea(sea_object.ActiveSeaPoll, bpy.types.Operator):
                 os.makedirs(where, exist_ok=True)
                 free = shutil.disk_usage(where).free
             angle = camera_follow.pixel_angle(scene, camera_follow.followed_camera(obj, scene))
-            need = bake_plan.check_bake(bake_plan.sea_vertices(params, angle), first, last, self.target, free)
+            vertices = bake_plan.sea_vertices(params, angle)
+            horizon = params.extent == "HORIZON"
+            need = bake_plan.check_bake(vertices, first, last, self.target, free, horizon)
         except (ParameterError, OSError) as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
