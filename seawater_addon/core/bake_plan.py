@@ -28,10 +28,9 @@ PACKED_MAX = 2 * 2**30  # a bake packed into the .blend lives in memory and in t
 # Camera heights a horizon sea's levels are counted over (the lowest it reckons with to 10 km):
 # the count rises and falls with height, so the bound is the most over all of them.
 _HEIGHTS = np.geomspace(lod.L.MIN_HEIGHT, 1e4, 161)
-# A baked frame's camera still matches within this: metres and matrix entries, and the share of
-# the pixel angle below which the sea's levels are not resized (camera_follow.update_inputs).
+# A baked frame's camera still matches within this (metres and matrix entries); its pixel angle
+# within lod.PIXEL_ANGLE_TOLERANCE.
 CAMERA_TOLERANCE = 1e-4
-PIXEL_ANGLE_TOLERANCE = 1e-3
 
 
 def sea_vertices(params, pixel_angle: float) -> int:
@@ -89,4 +88,4 @@ def camera_moved(baked: list[float], first: int, frame: int, matrix, angle: floa
     if i < 0 or i + 17 > len(baked):
         return False
     moved = np.max(np.abs(np.subtract(baked[i : i + 16], [float(v) for row in matrix for v in row])))
-    return bool(moved > CAMERA_TOLERANCE or abs(baked[i + 16] - angle) > PIXEL_ANGLE_TOLERANCE * angle)
+    return bool(moved > CAMERA_TOLERANCE or abs(baked[i + 16] - angle) > lod.PIXEL_ANGLE_TOLERANCE * angle)

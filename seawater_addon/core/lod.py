@@ -12,6 +12,9 @@ import numpy as np
 from ..node_library import node_groups
 
 L = node_groups.lod
+# A pixel angle that moves by less than this share leaves the levels as they are (the modifier
+# input is not rewritten, and a horizon bake made at the old angle still matches).
+PIXEL_ANGLE_TOLERANCE = 1e-3
 
 
 def pixel_angle(fov: float, width: int, height: int, percentage: float = 100.0) -> float:

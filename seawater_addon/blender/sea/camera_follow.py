@@ -35,7 +35,7 @@ def update_inputs(obj, scene):
     mod = sea_object.sea_modifier(obj)
     ident = node_groups.groups.socket_identifier(mod.node_group, "Pixel Angle")
     old = compat.modifier_input(mod, ident)
-    changed = old is None or abs(old - angle) > 1e-3 * angle
+    changed = old is None or abs(old - angle) > lod.PIXEL_ANGLE_TOLERANCE * angle
     camera_ident = node_groups.groups.socket_identifier(mod.node_group, "Camera")
     changed = changed or compat.modifier_input(mod, camera_ident) != s.camera
     if changed:
