@@ -9,6 +9,9 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import bpy
@@ -58,6 +61,42 @@ def _vertices(obj):
     return len(obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)
 
 
+def _resident_mb():
+    """This process's resident memory (Linux; None elsewhere)."""
+    try:
+        pages = int(Path("/proc/self/statm").read_text().split()[1])
+    except OSError:
+        return None
+    return pages * os.sysconf("SC_PAGE_SIZE") / 2**20
+
+
+def _memory_mb(z):
+    """What a default horizon sea, evaluated, adds to a fresh process's resident memory over the
+    empty scene with the same camera: its own process, so nothing another sea freed is reused."""
+    out = subprocess.run(
+        [sys.executable, "-m", "benchmarks.horizon", "--memory", str(z)], capture_output=True, text=True, check=True
+    )
+    value = out.stdout.strip().splitlines()[-1]
+    return None if value == "None" else float(value)
+
+
+def _memory_probe(z):
+    session.start()
+    scene = bpy.context.scene
+    _clear()
+    _camera(scene, z)
+    bpy.context.evaluated_depsgraph_get().update()
+    empty = _resident_mb()
+    _horizon_ms(scene, 16, 1)
+    print(None if empty is None else _resident_mb() - empty)
+
+
+def _horizon_ms(scene, waves, repeats):
+    sea = sea_object.create_sea(scene.collection, SeaParams(waves=waves))
+    camera_follow.update_inputs(sea, scene)
+    return sea, _eval_ms(sea, repeats=repeats)
+
+
 def run(quick=False):
     session.start()
     scene = bpy.context.scene
@@ -70,10 +109,13 @@ def run(quick=False):
     for z in HEIGHTS:
         _clear()
         cam = _camera(scene, z)
-        sea = sea_object.create_sea(scene.collection, SeaParams(waves=16))
-        camera_follow.update_inputs(sea, scene)
-        ms = _eval_ms(sea, repeats=3 if quick else 5)
+        repeats = 3 if quick else 9  # a 2-core machine's frames spread by +-15%
+        # What the levels cost with one wave, and each wave more: where the time goes.
+        one, one_ms = _horizon_ms(scene, 1, repeats)
+        bpy.data.objects.remove(one)
+        sea, ms = _horizon_ms(scene, 16, repeats)
         n = _vertices(sea)
+        added_mb = _memory_mb(z)
         layout = lod.layout(z, sea.seawater.detail, camera_follow.pixel_angle(scene, cam), sea.seawater.min_wavelength)
         # A patch with level 0's spacing out to the horizon in every direction.
         side = 2.0 * lod.horizon_distance(z)
@@ -83,6 +125,9 @@ def run(quick=False):
             "height": z,
             "vertices": n,
             "ms": ms,
+            "ms_one_wave": one_ms,
+            "ms_per_wave": (ms - one_ms) / 15.0,
+            "memory_mb": added_mb,
             "levels": layout.levels,
             "ring": layout.n,
             "s0": layout.s0,
@@ -96,7 +141,8 @@ def run(quick=False):
         }
         rows.append(row)
         print(
-            f"camera at {z:5.0f} m: {n:7d} vertices in {layout.levels} levels of n={layout.n}, {ms:6.1f} ms | "
+            f"camera at {z:5.0f} m: {n:7d} vertices in {layout.levels} levels of n={layout.n}, {ms:6.1f} ms "
+            f"({one_ms:.1f} with one wave, {row['ms_per_wave']:.2f} a wave more), +{added_mb or 0:.0f} MB | "
             f"a patch of spacing {layout.s0:.2f} m to the horizon: {patch_n:.3g} vertices, ~{patch_ms:.3g} ms "
             f"({patch_n / n:.0f}x the vertices) | per million vertices: horizon {row['ms_per_mvertex']:.0f} ms, "
             f"patch {row['patch_ms_per_mvertex']:.0f} ms, Ocean modifier {row['ocean_ms_per_mvertex']:.0f} ms"
@@ -113,16 +159,29 @@ def markdown(rows):
         "in every direction, the patch that would show the same; its time is the measured time per vertex of a "
         f"{PATCH_PROBE}^2 patch times its vertices (it would not fit in memory).",
         "",
-        "| camera height | vertices | levels x ring | ms | patch vertices | patch ms (estimated) | vertices saved "
-        "| ms per M vertices: horizon / patch / Ocean modifier |",
-        "|---|---|---|---|---|---|---|---|",
+        "| camera height | vertices | levels x ring | ms | ms with 1 wave / a wave more | memory added | "
+        "patch vertices | patch ms (estimated) | vertices / time saved | ms per M vertices: horizon / patch / Ocean |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
+        mb = "n/a" if r["memory_mb"] is None else f"{r['memory_mb']:.0f} MB"
         out.append(
             f"| {r['height']:g} m | {r['vertices']} | {r['levels']} x {r['ring']} | {r['ms']:.1f} | "
-            f"{r['patch_vertices']:.3g} | {r['patch_ms_estimated']:.3g} | {r['vertex_ratio']:.0f}x | "
+            f"{r['ms_one_wave']:.1f} / {r['ms_per_wave']:.2f} | {mb} | "
+            f"{r['patch_vertices']:.3g} | {r['patch_ms_estimated']:.3g} | "
+            f"{r['vertex_ratio']:.0f}x / {r['time_ratio']:.0f}x | "
             f"{r['ms_per_mvertex']:.0f} / {r['patch_ms_per_mvertex']:.0f} / {r['ocean_ms_per_mvertex']:.0f} |"
         )
+    out += [
+        "",
+        "Targets (#14): at most 400k vertices (met) and 33 ms a frame on 2 cores (not met from 2 m). The levels "
+        "themselves (grids, realise, lattice positions, UVs, the detail share) are the one-wave time; each wave "
+        "adds a cosine, a sine, its fade and three multiply-adds over every vertex. A wave faded out of every "
+        "level (shorter than 2 level-0 spacings) is skipped, which is why the 300 m camera pays for fewer waves. "
+        "What would meet the target from 2 m: summing each level's waves on its own, over only the waves it "
+        "carries (from 2 m, levels 2-8 carry 13, 11, 9, 6, 3, 1 and 0 of the default 16), which halves the "
+        "wave work; see docs/architecture.md.",
+    ]
     return "\n".join(out) + "\n"
 
 
@@ -130,7 +189,11 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", default="out/bench")
+    ap.add_argument("--memory", type=float, default=None, help=argparse.SUPPRESS)  # _memory_mb's probe
     a = ap.parse_args()
+    if a.memory is not None:
+        _memory_probe(a.memory)
+        return
     rows = run(a.quick)
     write_json(Path(a.out) / "horizon.json", {"machine": machine(), "rows": rows})
 

@@ -221,6 +221,23 @@ def clamp(x, lo, hi) -> Value:
     return minimum(maximum(x, lo), hi)
 
 
+def smoothstep(lo, hi, x) -> Value:
+    """0 below lo, 1 above hi, t^2 (3 - 2t) between (t = (x - lo) / (hi - lo)): one Map Range
+    node (Smooth Step) instead of the six Math nodes of the polynomial, per evaluation."""
+    if not _is_node(lo, hi, x):
+        t = np.clip((x - lo) / (hi - lo), 0.0, 1.0)
+        return t * t * (3.0 - 2.0 * t)
+    b = _builder(lo, hi, x)
+    n = b.node("ShaderNodeMapRange", depth=b.depth(lo, hi, x), data_type="FLOAT", interpolation_type="SMOOTHSTEP")
+    for ident, a in (("Value", x), ("From Min", lo), ("From Max", hi)):
+        s = input_socket(n, ident)
+        if isinstance(a, Sock):
+            b.link(a.socket, s)
+        else:
+            _set_float(s, a)
+    return Sock(b, output_socket(n, "Result"))
+
+
 def greater(a, c) -> Value:
     """1.0 where a > c, else 0.0."""
     if _is_node(a, c):

@@ -17,7 +17,7 @@ Each function is one formula of :mod:`node_groups.expr`: the Geometry Nodes sea 
 
 from __future__ import annotations
 
-from .expr import absolute, ceil, clamp, exp2, floor, log2, maximum, sqrt
+from .expr import absolute, ceil, clamp, exp2, floor, greater, log2, maximum, muladd, smoothstep, sqrt
 
 EARTH_RADIUS = 6_371_000.0  # metres, the mean radius (IUGG)
 MIN_HEIGHT = 1.5  # metres: a camera nearer the water is treated as this high
@@ -73,6 +73,29 @@ def center_index(c, spacing):
     return 2.0 * floor(c / (2.0 * spacing) + 0.5)
 
 
+def hole_offset(c, spacing):
+    """Where the previous level's square sits in a level, in the level's cells (-1, 0 or 1): its
+    centre is on the lattice of the level's spacing, the level's own on twice that."""
+    return 0.5 * center_index(c, 0.5 * spacing) - center_index(c, spacing)
+
+
+def strips(n, first, ox, oy):
+    """A level as four grids of whole cells, each (x0, y0, columns, rows) in lattice steps from the
+    level's centre: the square of half-width n less the previous level's (n/2 cells about the
+    hole offset (ox, oy)), the four sharing their edge rows. Level 0 (``first`` 1) is one full
+    grid and three empty ones. Built this way, no vertex is made only to be deleted (deleting
+    the hole from full squares cost ~30 ms a frame at 263k vertices, measured)."""
+    h = 0.5 * n
+    rest = 1.0 - first
+    side = 2.0 * n + 1.0
+    across = 2.0 * h + 1.0
+    bottom = (-n, -n, side, first * side + rest * (n - h + oy + 1.0))
+    top = (-n, oy + h, side * rest, n - h - oy + 1.0)
+    left = (-n, oy - h, (n - h + ox + 1.0) * rest, across)
+    right = (ox + h, oy - h, (n - h - ox + 1.0) * rest, across)
+    return bottom, top, left, right
+
+
 def chebyshev(dx, dy):
     return maximum(absolute(dx), absolute(dy))
 
@@ -95,16 +118,35 @@ def local_spacing(distance, s0, n):
     return maximum(s0, 2.0 * distance / n)
 
 
-def wave_fade(wavelength, spacing):
-    """How much of a wave the geometry carries: 1 from FADE_HI spacings per wavelength, 0 at
-    FADE_LO (two vertices per wavelength), smooth between."""
-    t = clamp((wavelength / spacing - FADE_LO) / (FADE_HI - FADE_LO), 0.0, 1.0)
-    return t * t * (3.0 - 2.0 * t)
+def fade_band(spacing):
+    """The wavelengths over which a wave fades out of geometry of this spacing: (FADE_LO, FADE_HI)
+    spacings. Per vertex, not per wave: the sea computes it once, outside its sum over waves."""
+    return FADE_LO * spacing, FADE_HI * spacing
 
 
-def lost_slope(amp, kx, ky, fade):
-    """Mean-square slope a faded wave no longer puts in the geometry: (1 - w^2) A^2 |k|^2 / 2."""
-    return 0.5 * amp * amp * (kx * kx + ky * ky) * (1.0 - fade * fade)
+def wave_fade(wavelength, band):
+    """How much of a wave the geometry carries: 1 from the band's top (FADE_HI spacings per
+    wavelength), 0 at its bottom (FADE_LO: two vertices per wavelength), smooth between."""
+    lo, hi = band
+    return smoothstep(lo, hi, wavelength)
+
+
+def carried(wavelength, s0):
+    """1 where a wave is in the geometry somewhere (longer than FADE_LO spacings of level 0, the
+    finest), else 0: a single value per wave, so the sea skips a wave faded out everywhere."""
+    return greater(wavelength, FADE_LO * s0)
+
+
+def slope_variance(amp, kx, ky):
+    """A wave's mean-square slope A^2 |k|^2 / 2; faded to w the geometry keeps w^2 of it."""
+    return 0.5 * amp * amp * (kx * kx + ky * ky)
+
+
+def kept_slope(kept, amp, kx, ky, fade):
+    """One step of the sum of the mean-square slope the geometry keeps: kept + w^2 A^2 |k|^2 / 2.
+    What the fade lost is the waves' whole variance (single values, per wave) less this sum:
+    two field operations per wave and vertex instead of four."""
+    return muladd(slope_variance(amp, kx, ky), fade * fade, kept)
 
 
 def map_lost(footprint, shortest, longest):

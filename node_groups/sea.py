@@ -15,12 +15,15 @@ from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 6  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 8  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
 # 6: Map Shortest / Map Longest: the detail map's band, whose share below a pixel is "detail lost"
 #    on every sea (a patch too), for the shader to hand to the roughness
+# 7: each horizon level is made as four strips around its hole, not a full square less the hole
+# 8: the wave fade is one Map Range node, the lost slope the whole less what is kept, and a wave
+#    faded out of the whole horizon sea is skipped
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -124,7 +127,10 @@ def _build(tree):
     dx, dy = dxr, dyr
     spacing = lod.local_spacing(lod.chebyshev(dx, dy), cam["s0"], cam["n"])
     drop = lod.curvature_drop(dx * dx + dy * dy)
-    lod_in = {"horizon": horizon, "spacing": spacing, "drop": _pick(b, "FLOAT", horizon, 0.0, drop, depth=70)}
+    # The fade band is a per-vertex field made here, outside the wave sums, so that it is
+    # evaluated once and not once per wave.
+    drop = _pick(b, "FLOAT", horizon, 0.0, drop, depth=70)
+    lod_in = {"horizon": horizon, "band": lod.fade_band(spacing), "s0": cam["s0"], "drop": drop}
 
     # The choppy sea sums six terms per wave; the paper's pure height field (choppiness 0)
     # needs only H, and its Jacobian is 1 everywhere. A Switch on a single value evaluates
@@ -204,56 +210,65 @@ def _camera(b, gin):
 def _horizon_levels(b, inp, cam):
     """The flat horizon sea: the levels of node_groups.lod. Returns the geometry socket.
 
-    One (2n + 1)^2 grid is instanced once per level and realised: a vertex's level and lattice
-    indices follow from its index, so positions are exact lattice points and nothing joins the
-    levels one by one (a repeat zone joining level after level cost ~4x the vertices)."""
+    A repeat zone over the levels makes each level's strips (lod.strips) as grids of unit cells,
+    moved to their lattice offsets and lifted to their level number in z, and instances them;
+    one realise joins them all (joining meshes level after level cost ~4x the vertices). So a
+    vertex carries its lattice offsets and level in its position, and every position below is
+    an exact lattice index times a spacing: levels and collapsed vertices that meet compute the
+    very same float."""
     S = expr.Sock
     n, s0, levels = cam["n"], cam["s0"], cam["levels"]
-    side = 2.0 * n + 1.0
-    grid = b.node("GeometryNodeMeshGrid", depth=20)
-    b.link(side.socket, grid.inputs["Vertices X"])
-    b.link(side.socket, grid.inputs["Vertices Y"])
-    points = b.node("GeometryNodePoints", depth=20)
-    b.link(levels.socket, points.inputs["Count"])
-    inst = b.node("GeometryNodeInstanceOnPoints", depth=21)
-    b.link(points.outputs["Points"], inst.inputs["Points"])
-    b.link(grid.outputs["Mesh"], inst.inputs["Instance"])
-    real = b.node("GeometryNodeRealizeInstances", depth=22)
-    b.link(inst.outputs["Instances"], real.inputs["Geometry"])
-
-    index = S(b, b.node("GeometryNodeInputIndex", depth=22).outputs["Index"])
-    level = expr.floor(index / (side * side))
-    local = index - level * (side * side)
-    col = expr.floor(local / side)  # the grid numbers its vertices column by column
-    row = local - col * side
+    zin = b.node("GeometryNodeRepeatInput", depth=20)
+    zout = b.node("GeometryNodeRepeatOutput", depth=34)
+    zin.pair_with_output(zout)
+    zout.repeat_items.clear()
+    zout.repeat_items.new("GEOMETRY", "Levels")
+    b.link(levels.socket, zin.inputs["Iterations"])
+    level = S(b, zin.outputs["Iteration"])
     s = lod.level_spacing(s0, level)
-    # Lattice indices, integers held exactly in floats: every position is index x spacing, so
-    # levels and collapsed vertices that meet compute the very same float.
-    ix = lod.center_index(cam["x"], s) + (col - n)
-    iy = lod.center_index(cam["y"], s) + (row - n)
-    lx, ly = ix * s, iy * s
-    to_cam = lod.chebyshev(lx - cam["x"], ly - cam["y"])
-    m = lod.morph(to_cam, s, n) * greater(levels - 1.0, level)  # the last level has none to morph into
+    first = greater(0.5, level)
+    ox, oy = lod.hole_offset(cam["x"], s), lod.hole_offset(cam["y"], s)
+    pieces = b.node("GeometryNodeGeometryToInstance", depth=31)
+    for x0, y0, nx, ny in lod.strips(n, first, ox, oy):
+        grid = b.node("GeometryNodeMeshGrid", depth=28)
+        for axis, count in (("X", nx), ("Y", ny)):
+            b.link(count.socket, grid.inputs[f"Vertices {axis}"])
+            b.link((count - 1.0).socket, grid.inputs[f"Size {axis}"])
+        at = b.node("ShaderNodeCombineXYZ", depth=29)
+        b.link((x0 + 0.5 * (nx - 1.0)).socket, at.inputs["X"])
+        b.link((y0 + 0.5 * (ny - 1.0)).socket, at.inputs["Y"])
+        b.link(level.socket, at.inputs["Z"])
+        move = b.node("GeometryNodeTransform", depth=30)
+        b.link(grid.outputs["Mesh"], move.inputs["Geometry"])
+        b.link(at.outputs["Vector"], move.inputs["Translation"])
+        b.link(move.outputs["Geometry"], pieces.inputs["Geometry"])
+    join = b.node("GeometryNodeJoinGeometry", depth=32)
+    b.link(pieces.outputs["Instances"], join.inputs["Geometry"])
+    b.link(zin.outputs["Levels"], join.inputs["Geometry"])
+    b.link(join.outputs["Geometry"], zout.inputs["Levels"])
+    real = b.node("GeometryNodeRealizeInstances", depth=35)
+    b.link(zout.outputs["Levels"], real.inputs["Geometry"])
+
+    pos = b.node("GeometryNodeInputPosition", depth=35)
+    sep = b.node("ShaderNodeSeparateXYZ", depth=36)
+    b.link(pos.outputs["Position"], sep.inputs["Vector"])
+    gx, gy, gl = (expr.floor(S(b, sep.outputs[a]) + 0.5) for a in "XYZ")
+    s = lod.level_spacing(s0, gl)
+    ix = lod.center_index(cam["x"], s) + gx
+    iy = lod.center_index(cam["y"], s) + gy
+    to_cam = lod.chebyshev(ix * s - cam["x"], iy * s - cam["y"])
+    m = lod.morph(to_cam, s, n) * greater(levels - 1.0, gl)  # the last level has none to morph into
     moved = b.node("ShaderNodeCombineXYZ", depth=40)
     b.link(((ix - lod.odd(ix) * m) * s).socket, moved.inputs["X"])
     b.link(((iy - lod.odd(iy) * m) * s).socket, moved.inputs["Y"])
-    # Each level's hole is the previous level's square: its vertices strictly inside go, and with
-    # them every face of the hole (the hole is at least two cells wide), none outside it.
-    prev = 0.5 * s
-    pcx, pcy = lod.level_center(cam["x"], prev), lod.level_center(cam["y"], prev)
-    to_prev = lod.chebyshev(lx - pcx, ly - pcy) - n * prev
-    inside = greater(-0.5 * s, to_prev) * greater(level, 0.5)
     setpos = b.node("GeometryNodeSetPosition", depth=43)
     b.link(real.outputs["Geometry"], setpos.inputs["Geometry"])
     b.link(moved.outputs["Vector"], setpos.inputs["Position"])
-    cut = b.node("GeometryNodeDeleteGeometry", depth=44, domain="POINT", mode="ALL")
-    b.link(setpos.outputs["Geometry"], cut.inputs["Geometry"])
-    b.link(inside.socket, cut.inputs["Selection"])
-
-    # Not welded: a morphed outer edge lies exactly on the next level's hole edge (the same floats)
-    # and every vertex gets the surface's own normal (_displace), so the seam is watertight and
-    # invisible; a weld of the seams cost ~36 ms a frame at 250k vertices (measured).
-    return cut.outputs["Geometry"]
+    # Not welded: a morphed outer edge lies exactly on the next level's hole edge (the same floats),
+    # strips of a level share their edge rows the same way, and every vertex gets the surface's
+    # own normal (_displace), so the seams are watertight and invisible; a weld of the seams cost
+    # ~36 ms a frame at 250k vertices (measured).
+    return setpos.outputs["Geometry"]
 
 
 def _displace(b, geometry, offset, J, foam, lost, lod_in, normal, depth):
@@ -325,7 +340,7 @@ def _wave_sum(b, gin, count, x, y, t, chop, names, lod_in, depth):
     zout = b.node("GeometryNodeRepeatOutput", depth=depth + 12)
     zin.pair_with_output(zout)
     zout.repeat_items.clear()
-    items = (*names, "Lost")
+    items = (*names, "Kept", "Whole")  # the mean-square slope the geometry keeps, of the whole
     for name in items:
         zout.repeat_items.new("FLOAT", name)
     b.link(count, zin.inputs["Iterations"])
@@ -342,14 +357,22 @@ def _wave_sum(b, gin, count, x, y, t, chop, names, lod_in, depth):
         column[name] = S(b, sample.outputs["Value"])
     amp, kx, ky, omega, phase = (column[c] for c in WAVE_COLUMNS)
     # A patch takes the unfaded branch: nothing of the fade is evaluated for it.
-    w = lod.wave_fade(waves.wavelength(kx, ky), lod_in["spacing"])
+    wavelength = waves.wavelength(kx, ky)
+    w = lod.wave_fade(wavelength, lod_in["band"])
     fade = S(b, _pick(b, "FLOAT", lod_in["horizon"], 1.0, w, depth=depth + 4))
     factors = dict(zip(TERMS, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop, fade), strict=True))
-    for name in names:
-        b.link(waves.accumulate(S(b, zin.outputs[name]), factors[name]).socket, zout.inputs[name])
-    lost = S(b, _pick(b, "FLOAT", lod_in["horizon"], 0.0, lod.lost_slope(amp, kx, ky, w), depth=depth + 4))
-    b.link((S(b, zin.outputs["Lost"]) + lost).socket, zout.inputs["Lost"])
-    return {name: S(b, zout.outputs[name]) for name in items}
+    summed = {name: waves.accumulate(S(b, zin.outputs[name]), factors[name]) for name in names}
+    # A patch's fade is the single value 1: its sums of slope are single values, and equal.
+    summed["Kept"] = lod.kept_slope(S(b, zin.outputs["Kept"]), amp, kx, ky, fade)
+    # A wave the horizon sea fades out everywhere adds exactly 0: a Switch on that single value
+    # leaves the sums as they were, and none of the wave's per-vertex terms is evaluated.
+    skip = lod_in["horizon"] * (1.0 - lod.carried(wavelength, lod_in["s0"]))
+    for name, value in summed.items():
+        b.link(_pick(b, "FLOAT", skip, value, S(b, zin.outputs[name]), depth=depth + 8), zout.inputs[name])
+    b.link((S(b, zin.outputs["Whole"]) + lod.slope_variance(amp, kx, ky)).socket, zout.inputs["Whole"])
+    out = {name: S(b, zout.outputs[name]) for name in names}
+    out["Lost"] = S(b, zout.outputs["Whole"]) - S(b, zout.outputs["Kept"])
+    return out
 
 
 def _remembered_foam(b, gin, inp, count, x, y, t, chop, J, lod_in):

@@ -45,9 +45,13 @@ class Layout:
 
     @property
     def vertices(self) -> int:
-        """About how many vertices the levels have before welding: (2n+1)^2, then (2n+1)^2 - n^2."""
-        full = (2 * self.n + 1) ** 2
-        return full + (self.levels - 1) * (full - self.n**2)
+        """The levels' vertices: level 0's full square, then each level's four strips (their
+        count does not depend on where the hole sits)."""
+        count = 0
+        for level in range(self.levels):
+            first = 1.0 if level == 0 else 0.0
+            count += sum(int(nx * ny) for _, _, nx, ny in L.strips(float(self.n), first, 0.0, 0.0))
+        return count
 
 
 def layout(camera_z: float, detail: float, pixel_angle_: float, min_wavelength: float) -> Layout:

@@ -29,22 +29,34 @@ def horizon_sea(scene, **kw):
     return obj
 
 
-def evaluated_mesh(obj):
+def read_evaluated(obj, read):
+    """read(mesh) on the object's evaluated mesh."""
     dg = bpy.context.evaluated_depsgraph_get()
     dg.update()
     ev = obj.evaluated_get(dg)
-    me = ev.to_mesh()
     try:
-        co = np.empty(len(me.vertices) * 3, np.float32)
-        me.vertices.foreach_get("co", co)
-        edges = np.empty(len(me.edges) * 2, np.int32)
-        me.edges.foreach_get("vertices", edges)
-        loop_edges = np.empty(len(me.loops), np.int32)
-        me.loops.foreach_get("edge_index", loop_edges)
-        faces_per_edge = np.bincount(loop_edges, minlength=len(me.edges))
-        return co.reshape(-1, 3), edges.reshape(-1, 2), faces_per_edge
+        return read(ev.to_mesh())
     finally:
         ev.to_mesh_clear()
+
+
+def positions(me):
+    co = np.empty(len(me.vertices) * 3, np.float32)
+    me.vertices.foreach_get("co", co)
+    return co.reshape(-1, 3)
+
+
+def _geometry(me):
+    edges = np.empty(len(me.edges) * 2, np.int32)
+    me.edges.foreach_get("vertices", edges)
+    loop_edges = np.empty(len(me.loops), np.int32)
+    me.loops.foreach_get("edge_index", loop_edges)
+    faces_per_edge = np.bincount(loop_edges, minlength=len(me.edges))
+    return positions(me), edges.reshape(-1, 2), faces_per_edge
+
+
+def evaluated_mesh(obj):
+    return read_evaluated(obj, _geometry)
 
 
 CAMERAS = [  # location, rotation (degrees), lens
@@ -96,6 +108,43 @@ def test_a_world_point_keeps_its_height_while_the_camera_moves(scene, camera):
     # The curve of the earth moves with the camera (0.4 m at 2 km: 1e-4 m); the fade of waves
     # shorter than the local spacing changes smoothly. No vertex jumps.
     assert np.abs(dz).max() < 5e-3
+
+
+@pytest.mark.parametrize("height", [2.0, 300.0])
+def test_the_slope_the_geometry_drops_is_handed_to_the_shader(scene, camera, height):
+    """Each vertex's "slope lost" attribute is the mean-square slope its geometry no longer
+    carries: sum of A^2 k^2 / 2 (1 - w^2) over the waves, w the smoothstep that takes a wave
+    out between 4 and 2 local spacings per wavelength, the local spacing s0 or 2 d / n at
+    Chebyshev distance d (Bruneton et al. 2010, section 4; derived here by hand). At 300 m the
+    shortest waves are faded out of every level and skipped: they are lost everywhere."""
+    from seawater_addon.blender.sea.sea_object import node_groups as ng
+
+    camera.location = (123.0, -45.0, height)
+    camera.rotation_euler = Euler((math.radians(80.0), 0.0, 0.0))
+    sea = horizon_sea(scene, waves=16)
+    table = sea.data.attributes
+    amp, kx, ky = (np.array([d.value for d in table[c].data]) for c in ("amplitude", "kx", "ky"))
+    wavelength = 2.0 * math.pi / np.hypot(kx, ky)
+    variance = 0.5 * amp**2 * (kx**2 + ky**2)
+    layout = lod.layout(height, 120.0, camera_follow.pixel_angle(scene, camera), sea.seawater.min_wavelength)
+    assert (wavelength < 2.0 * layout.s0).sum() > (3 if height > 100 else -1)  # some waves are skipped
+
+    def read(me):
+        lost = np.empty(len(me.vertices), np.float32)
+        me.attributes[ng.sea.ATTR_LOST_SLOPE].data.foreach_get("value", lost)
+        return positions(me), lost
+
+    co, lost = read_evaluated(sea, read)
+    xy = co[:, :2].astype(np.float64)  # choppiness 0: the rest positions
+    pick = np.random.default_rng(7).choice(len(xy), 4000, replace=False)
+    d = np.abs(xy[pick] - np.array(camera.location[:2])).max(axis=1)
+    spacing = np.maximum(layout.s0, 2.0 * d / layout.n)
+    t = np.clip((wavelength[None, :] / spacing[:, None] - 2.0) / 2.0, 0.0, 1.0)
+    w = t * t * (3.0 - 2.0 * t)
+    want = (variance * (1.0 - w * w)).sum(axis=1)
+    np.testing.assert_allclose(lost[pick], want, rtol=2e-3, atol=2e-4 * variance.sum())
+    assert want.min() < 0.05 * variance.sum() or height > 100  # near the camera little is lost ...
+    assert want.max() > 0.95 * variance.sum()  # ... and far away nearly all of it
 
 
 @pytest.mark.parametrize("where", CAMERAS)

@@ -78,14 +78,19 @@ def test_local_spacing_meets_the_levels():
 
 
 def test_wave_fade_and_the_slope_it_hands_on():
-    h = 1.0
-    assert L.wave_fade(np.float64(4.0), h) == 1.0
-    assert L.wave_fade(np.float64(2.0), h) == 0.0
-    assert L.wave_fade(np.float64(3.0), h) == pytest.approx(0.5)
+    band = L.fade_band(np.float64(1.0))  # a spacing of 1 m
+    assert L.wave_fade(np.float64(4.0), band) == 1.0
+    assert L.wave_fade(np.float64(5.0), band) == 1.0
+    assert L.wave_fade(np.float64(2.0), band) == 0.0
+    assert L.wave_fade(np.float64(1.0), band) == 0.0
+    assert L.wave_fade(np.float64(3.0), band) == pytest.approx(0.5)
+    assert L.wave_fade(np.float64(2.5), band) == pytest.approx(0.15625)  # 3 (1/4)^2 - 2 (1/4)^3
+    assert L.wave_fade(np.float64(6.0), L.fade_band(np.float64(2.0))) == pytest.approx(0.5)
     # A wave A cos(k x) has mean-square slope A^2 k^2 / 2; faded to w it keeps w^2 of it.
     amp, k = 0.3, 2.0 * math.pi / 10.0
     for w in (0.0, 0.5, 1.0):
-        assert L.lost_slope(amp, k, 0.0, w) == pytest.approx((1 - w * w) * amp**2 * k**2 / 2)
+        assert L.kept_slope(0.01, amp, k, 0.0, w) == pytest.approx(0.01 + w * w * amp**2 * k**2 / 2)
+    assert L.slope_variance(amp, 0.0, k) == pytest.approx(amp**2 * k**2 / 2)
 
 
 def test_curvature_drop_by_hand():
@@ -99,3 +104,25 @@ def test_clip_end_needed_is_round_and_past_the_horizon():
         assert need >= lod.horizon_distance(h)
         assert need <= 2.1 * lod.horizon_distance(h)
     assert lod.clip_end_needed(2.0) == 6000.0  # 5.05 km x 1.05 = 5.3 km -> 6 km
+
+
+@pytest.mark.parametrize("ox", [-1.0, 0.0, 1.0])
+@pytest.mark.parametrize("oy", [-1.0, 0.0, 1.0])
+def test_a_level_s_strips_tile_its_ring_once(ox, oy):
+    """The four strips' cells are the level's square (half-width n) less the previous level's
+    (half-width n/2 of this level's cells, about the hole offset), each cell once."""
+    n = 8
+    cells = []
+    for x0, y0, nx, ny in L.strips(float(n), 0.0, ox, oy):
+        cells += [(x0 + i, y0 + j) for i in range(int(nx) - 1) for j in range(int(ny) - 1)]
+    ring = {
+        (x, y)
+        for x in range(-n, n)
+        for y in range(-n, n)
+        if not (ox - n / 2 <= x < ox + n / 2 and oy - n / 2 <= y < oy + n / 2)
+    }
+    assert len(cells) == len(set(cells))
+    assert set(cells) == ring
+    first, *rest = L.strips(float(n), 1.0, ox, oy)
+    assert first == (-n, -n, 2 * n + 1, 2 * n + 1)  # level 0 is one full grid
+    assert all(nx == 0 for _, _, nx, _ in rest)
