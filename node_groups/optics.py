@@ -66,6 +66,19 @@ def fresnel(cos_beta, n1, n2):
     return f0 + (1.0 - f0) * (one_minus * one_minus * one_minus * one_minus * one_minus), f0
 
 
+def fresnel_either_side(cos_i, n1, n2):
+    """Schlick's Fresnel from either side of the surface: ``cos_i`` on the side of ``n1``. Going
+    into the rarer medium (n1 > n2, the view from under water) Schlick takes the cosine on the
+    rarer side, cos theta_t (Akenine-Moeller et al., Real-Time Rendering, 4th ed., 9.5), and F is
+    1 past the critical angle asin(n2 / n1) (total internal reflection: Snell's window's edge).
+    From the rarer side it is :func:`fresnel` at cos_i."""
+    c = clamp(cos_i, 0.0, 1.0)
+    sin_t2 = (n1 / n2) * (n1 / n2) * (1.0 - c * c)
+    cos_t = sqrt(maximum(1.0 - sin_t2, 0.0))
+    f, _f0 = fresnel(mix(c, cos_t, greater(n1, n2)), n1, n2)
+    return maximum(f, greater(sin_t2, 1.0))
+
+
 @formula(
     "SeaWater Beckmann",
     SHADER,

@@ -27,7 +27,7 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 10  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 11  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
@@ -36,6 +36,7 @@ VERSION = 10  # 5: Shader Through Volume and Volume outputs (Cycles depth colour
 #    the shading normal is kept valid for reflection as Cycles does (optics.valid_reflection_normal)
 # 9: Floor Depth 0 means automatic: the floor lies at Sea Depth, the sea's own water depth
 # 10: Floor Plane, Floor Color: EEVEE shows a known flat floor where the refracted ray meets it
+# 11: the view from under the water: Snell's window, total internal reflection, the view ray's absorption
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -117,18 +118,26 @@ def _build(tree):
     # variance), the map's slopes shrink by sqrt(1 - lost) and the lost variance joins m^2 below.
     use_map = inp("Use Normal Map")
     lost = clamp(inp("Detail Lost"), 0.0, 1.0)
-    N_shading = normalize(vmix(N_geo, inp("Normal", True), use_map * sqrt(1.0 - lost)))
-    # The geometric normal, turned to the viewer, keeps every mirror direction above the surface.
+    # The geometric normal, turned to the viewer, keeps every mirror direction above the surface;
+    # the shading normals are turned to its side too (from under the water the viewer is on the
+    # back side, and the engines differ in which normals they flip there).
     Ng = normalize(Sock(b, geo.outputs["True Normal"], vector=True))
     Ng = scale(Ng, 2.0 * greater(dot(Ng, V), 0.0) - 1.0)
+
+    def facing(v):
+        return scale(v, 2.0 * greater(dot(v, Ng), 0.0) - 1.0)
+
+    N_shading = normalize(vmix(facing(N_geo), facing(inp("Normal", True)), use_map * sqrt(1.0 - lost)))
     N = optics.valid_reflection_normal(Ng, V, N_shading)
     I = scale(V, -1.0)
     L = normalize(inp("Sun Direction", True))
     ior = inp("IOR")
+    below = Sock(b, geo.outputs["Backfacing"])  # the viewer is under the water: it looks from n = ior
+    n_view, n_far = expr.mix(1.0, ior, below), expr.mix(ior, 1.0, below)
 
     R = optics.reflect(I, N)
-    T, _tir = optics.refract(I, N, 1.0, ior)
-    F_view, _f0 = optics.fresnel(dot(N, V), 1.0, ior)
+    T, _tir = optics.refract(I, N, n_view, n_far)
+    F_view = optics.fresnel_either_side(dot(N, V), n_view, n_far)
     # Beckmann's m^2 is the mean-square slope: the artist's m, or with Roughness 0 the slopes of the
     # sea the geometry and map do not carry; the waves a horizon sea's geometry hands on add theirs
     # (Bruneton, Neyret and Holzschuch 2010).
@@ -201,8 +210,31 @@ def _build(tree):
         _pair(b, foam_mix, lit.outputs["Shader"], foam_bsdf.outputs["BSDF"])
         return foam_mix.outputs["Shader"]
 
-    at_surface = surface_shader(transmittance, floor_plane=True)
-    through_volume = surface_shader((1.0, 1.0, 1.0, 1.0))
+    # From under the water (both engines alike): Snell's window, the sky refracted through the
+    # surface within asin(1/n) of the normal, weighted 1 - F; outside it total internal reflection
+    # (F = 1) of the deep water, which is the water body's light (a Translucent lobe of albedo
+    # Water Color, lit through the surface from above as the body lobe is lit from above); and
+    # Beer-Lambert along the view ray's way up to the surface, whose lost share is in-scattered
+    # water light (a fog of the same colour). Neither engine absorbs a camera ray under an open
+    # surface in its volume, so this is applied here in both.
+    view_path = Sock(b, b.node("ShaderNodeCameraData", depth=d - 2).outputs["View Distance"])
+    t_view = vexp(scale(inp("Absorption", True), -view_path * refr_on))
+    seen = scale(t_view, (1.0 - F_view) * refr_on)  # what of the window reaches the camera
+    window = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
+    window.distribution = "SHARP" if "SHARP" in _enum(window, "distribution") else "GGX"
+    b.link(seen.socket, window.inputs["Color"])
+    fog = _shader(b, "ShaderNodeBsdfTranslucent", d, Normal=N)
+    b.link((_color(b, inp("Water Color", True)) * (splat(1.0) - seen)).socket, fog.inputs["Color"])
+    under = _shader(b, "ShaderNodeAddShader", d + 1)
+    _pair(b, under, window.outputs["BSDF"], fog.outputs["BSDF"])
+
+    def seen_from(above):
+        pick = _shader(b, "ShaderNodeMixShader", d + 6, Fac=below)
+        _pair(b, pick, above, under.outputs["Shader"])
+        return pick.outputs["Shader"]
+
+    at_surface = seen_from(surface_shader(transmittance, floor_plane=True))
+    through_volume = seen_from(surface_shader((1.0, 1.0, 1.0, 1.0)))
 
     # The volume: absorption coefficient sigma_a = Density * (1 - Color) per channel.
     absorb = inp("Absorption", True)

@@ -1,0 +1,92 @@
+"""The view from under the water (#16 item 4): a camera 3 m below a calm sea, looking straight up
+under a uniform white sky, sees Snell's window in both engines: the sky within asin(1/n) of the
+zenith, attenuated by Beer-Lambert on the view ray's 3 m up, the light lost on the way replaced by
+the water's own (a fog of the water colour), and outside the window total internal reflection of
+the deep water, which is that colour. EEVEE and Cycles agree on the picture."""
+
+import math
+
+import numpy as np
+import pytest
+
+from seawater_addon.blender.batch import renderer, scene_build, session
+from seawater_addon.blender.look import images
+from seawater_addon.core import agreement
+from seawater_addon.core.scene_file import parse_scene
+
+pytestmark = pytest.mark.render
+
+IOR = 1.333
+DEPTH = 3.0
+ABSORPTION = np.array([0.45, 0.07, 0.03])  # per metre (the default)
+WATER = np.array([0.02, 0.12, 0.16])  # the water colour (the default)
+SIZE = 72
+SCENE = {
+    "camera": {"location": [0.0, 0.0, -DEPTH], "look_at": [0.0, 0.001, 0.0], "lens": 10.0},
+    "sun": {"elevation": 60.0, "azimuth": 0.0, "strength": 0.0},
+    "sky": {"type": "COLOR", "color": [1.0, 1.0, 1.0], "strength": 1.0},
+    "sea": {"extent": "PATCH", "size": 400.0, "resolution": 8, "waves": 1, "wind_speed": 0.0},
+    "shading": {
+        "specular": False,
+        "normal_map": False,
+        "absorption": ABSORPTION.tolist(),
+        "water_color": WATER.tolist(),
+    },
+    "render": {"resolution": [SIZE, SIZE], "format": "EXR"},
+}
+
+
+def looking_up(engine, tmp_path):
+    samples = 16 if engine == "CYCLES" else 4
+    spec = {**SCENE, "render": {**SCENE["render"], "engine": engine, "samples": samples}}
+    scene = scene_build.build_scene(parse_scene(spec))
+    session.make_current(scene)
+    path = tmp_path / f"{engine}.exr"
+    renderer.render_still(scene, path)
+    img = images.read_image(path)[..., :3]
+    # Each pixel centre's angle from the camera's axis, the zenith (a pinhole: tan = r / f).
+    f = 0.5 / math.tan(scene.camera.data.angle / 2.0)
+    j, i = np.mgrid[0:SIZE, 0:SIZE]
+    r = np.hypot((i + 0.5) / SIZE - 0.5, (j + 0.5) / SIZE - 0.5)
+    return img, np.degrees(np.arctan(r / f))
+
+
+def window_edge(lum, angle):
+    """Where the sky gives way to the reflected deep water: half-way between the angles of the
+    outermost pixel still 10% of the way from outside to inside and the innermost one below."""
+    inside, outside = lum[angle < 10.0].mean(), lum[angle > 55.0].mean()
+    level = outside + 0.1 * (inside - outside)
+    return 0.5 * (angle[lum > level].max() + angle[lum <= level].min())
+
+
+@pytest.fixture(scope="module")
+def renders(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("underwater")
+    return {e: looking_up(e, tmp) for e in ("CYCLES", "EEVEE")}
+
+
+@pytest.mark.parametrize("engine", ["CYCLES", "EEVEE"])
+def test_snell_s_window_has_the_critical_angle(renders, engine):
+    img, angle = renders[engine]
+    critical = math.degrees(math.asin(1.0 / IOR))  # 48.6 degrees
+    edge = window_edge(img.mean(-1), angle)
+    assert abs(edge - critical) < 1.0, f"{engine}: the window's edge at {edge:.2f} deg, want {critical:.2f}"
+
+
+@pytest.mark.parametrize("engine", ["CYCLES", "EEVEE"])
+def test_the_window_s_sky_is_absorbed_on_the_way_down(renders, engine):
+    """At the zenith the white sky (radiance 1) crosses the surface at normal incidence, 1 - F0 of
+    it (F0 = ((n - 1) / (n + 1))^2 = 0.0204), and 3 m of water: t = (1 - F0) exp(-a 3 m) per
+    channel; the water's light fills what was lost, c (1 - t) for water colour c under a sky of
+    radiance 1. Outside the window (F = 1) nothing of the sky comes through: c alone."""
+    img, angle = renders[engine]
+    f0 = ((IOR - 1.0) / (IOR + 1.0)) ** 2
+    t = (1.0 - f0) * np.exp(-ABSORPTION * DEPTH)  # red 0.254, green 0.795, blue 0.895
+    np.testing.assert_allclose(img[angle < 5.0].mean(0), t + WATER * (1.0 - t), rtol=0.04)
+    np.testing.assert_allclose(img[angle > 55.0].mean(0), WATER, rtol=0.05)
+
+
+def test_eevee_and_cycles_agree_under_water(renders):
+    display = {e: np.clip(renders[e][0], 0.0, 1.0) ** (1.0 / 2.2) for e in renders}
+    measured = agreement.agreement(display["EEVEE"], display["CYCLES"])
+    assert measured.within, measured
