@@ -15,7 +15,7 @@ from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 8  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 9  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
@@ -24,6 +24,7 @@ VERSION = 8  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 7: each horizon level is made as four strips around its hole, not a full square less the hole
 # 8: the wave fade is one Map Range node, the lost slope the whole less what is kept, and a wave
 #    faded out of the whole horizon sea is skipped
+# 9: Hull: the surface inside a closed mesh is removed (a dry hull)
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -58,6 +59,7 @@ INPUTS = (
     ("Material", "MATERIAL", None),
     ("Map Shortest", "FLOAT", 0.078125),  # the detail map's Nyquist wavelength, 2 tile / pixels
     ("Map Longest", "FLOAT", 1.0),  # its longest wave: the shortest the geometry holds
+    ("Hull", "OBJECT", None),  # a closed mesh inside which the surface is removed (a dry hull)
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
 
@@ -160,7 +162,7 @@ def _build(tree):
     b.link(choppy, switch.inputs["True"])
 
     smooth = b.node("GeometryNodeSetShadeSmooth", depth=151)
-    b.link(switch.outputs["Output"], smooth.inputs["Geometry"])
+    b.link(_dry_hull(b, gin, switch.outputs["Output"]), smooth.inputs["Geometry"])
     material = b.node("GeometryNodeSetMaterial", depth=152)
     b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
     b.link(gin.outputs["Material"], material.inputs["Material"])
@@ -171,6 +173,37 @@ def _build(tree):
     gout = b.node("NodeGroupOutput", depth=154)
     b.link(bake.outputs["Geometry"], gout.inputs["Geometry"])
     return tree
+
+
+def _dry_hull(b, gin, geometry):
+    """The surface less its faces inside the Hull object (a closed mesh with outward normals):
+    a point is inside when a ray straight up from it first meets the hull from within, on a face
+    whose normal points up too. A face goes when all its corners are inside, so the water keeps
+    to the hull's walls to within one cell (a hull proxy a cell inside the boat's walls hides it).
+    No hull: a Switch on the hull's face count leaves the surface as it is, at no cost."""
+    S = expr.Sock
+    info = b.node("GeometryNodeObjectInfo", depth=144, transform_space="RELATIVE")
+    b.link(gin.outputs["Hull"], info.inputs["Object"])
+    faces = b.node("GeometryNodeAttributeDomainSize", depth=145, component="MESH")
+    b.link(info.outputs["Geometry"], faces.inputs["Geometry"])
+    ray = b.node("GeometryNodeRaycast", depth=145)
+    b.link(info.outputs["Geometry"], ray.inputs["Target Geometry"])
+    ray.inputs["Ray Direction"].default_value = (0.0, 0.0, 1.0)
+    ray.inputs["Ray Length"].default_value = 1e5
+    up = b.node("ShaderNodeSeparateXYZ", depth=146)
+    b.link(ray.outputs["Hit Normal"], up.inputs["Vector"])
+    inside = S(b, ray.outputs["Is Hit"]) * greater(S(b, up.outputs["Z"]), 0.0)
+    # Tested at the vertices (a field read on faces would ray from their centres): a face's
+    # selection from its corners is true only when all of them are.
+    cap = b.node("GeometryNodeCaptureAttribute", depth=147, domain="POINT")
+    cap.capture_items.new("BOOLEAN", "Inside")
+    b.link(geometry, cap.inputs["Geometry"])
+    b.link(greater(inside, 0.5).socket, cap.inputs["Inside"])
+    cut = b.node("GeometryNodeDeleteGeometry", depth=148, domain="FACE", mode="ALL")
+    b.link(cap.outputs["Geometry"], cut.inputs["Geometry"])
+    b.link(cap.outputs["Inside"], cut.inputs["Selection"])
+    has_hull = greater(S(b, faces.outputs["Face Count"]), 0.5)
+    return _pick(b, "GEOMETRY", has_hull, geometry, cut.outputs["Geometry"], depth=149)
 
 
 def _pick(b, kind, condition, if_false, if_true, depth):

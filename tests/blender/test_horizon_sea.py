@@ -110,8 +110,18 @@ def test_a_world_point_keeps_its_height_while_the_camera_moves(scene, camera):
     assert np.abs(dz).max() < 5e-3
 
 
+@pytest.fixture
+def full_hd(scene):
+    """A 1920x1080 render for the test's length (a scene another test made current keeps its own)."""
+    r = scene.render
+    saved = r.resolution_x, r.resolution_y, r.resolution_percentage
+    r.resolution_x, r.resolution_y, r.resolution_percentage = 1920, 1080, 100
+    yield
+    r.resolution_x, r.resolution_y, r.resolution_percentage = saved
+
+
 @pytest.mark.parametrize("height", [2.0, 300.0])
-def test_the_slope_the_geometry_drops_is_handed_to_the_shader(scene, camera, height):
+def test_the_slope_the_geometry_drops_is_handed_to_the_shader(scene, camera, full_hd, height):
     """Each vertex's "slope lost" attribute is the mean-square slope its geometry no longer
     carries: sum of A^2 k^2 / 2 (1 - w^2) over the waves, w the smoothstep that takes a wave
     out between 4 and 2 local spacings per wavelength, the local spacing s0 or 2 d / n at
@@ -121,6 +131,7 @@ def test_the_slope_the_geometry_drops_is_handed_to_the_shader(scene, camera, hei
 
     camera.location = (123.0, -45.0, height)
     camera.rotation_euler = Euler((math.radians(80.0), 0.0, 0.0))
+    camera.data.lens = 50.0
     sea = horizon_sea(scene, waves=16)
     table = sea.data.attributes
     amp, kx, ky = (np.array([d.value for d in table[c].data]) for c in ("amplitude", "kx", "ky"))
@@ -136,7 +147,7 @@ def test_the_slope_the_geometry_drops_is_handed_to_the_shader(scene, camera, hei
 
     co, lost = read_evaluated(sea, read)
     xy = co[:, :2].astype(np.float64)  # choppiness 0: the rest positions
-    pick = np.random.default_rng(7).choice(len(xy), 4000, replace=False)
+    pick = np.random.default_rng(7).choice(len(xy), min(4000, len(xy)), replace=False)
     d = np.abs(xy[pick] - np.array(camera.location[:2])).max(axis=1)
     spacing = np.maximum(layout.s0, 2.0 * d / layout.n)
     t = np.clip((wavelength[None, :] / spacing[:, None] - 2.0) / 2.0, 0.0, 1.0)

@@ -31,6 +31,7 @@ def update_sea(obj, scene=None) -> bool:
         params = sea_object.params_of(obj)
         sea_object.apply_params(obj, params)
         camera_follow.update_inputs(obj, scene)
+        sea_object.set_hull_input(obj, s.hull)
         # A linked duplicate shares the wave table, so it is the same sea: it gets the settings too.
         for linked in sea_object.linked_seas(obj):
             sea_object.set_params(linked, params)

@@ -121,6 +121,35 @@ def set_camera_inputs(obj, camera, pixel_angle):
     obj.update_tag()
 
 
+def set_hull_input(obj, hull):
+    """The dry hull (a closed mesh; None: none) inside which the sea's surface is removed. A hull
+    that floats on this sea is refused: the sea would read the hull that reads the sea."""
+    mod = sea_modifier(obj)
+    ident = node_groups.groups.socket_identifier(mod.node_group, "Hull")
+    if hull is not None and floats_on(hull, obj):
+        compat.set_modifier_input(mod, ident, None)
+        obj.update_tag()
+        raise ParameterError(
+            f"hull: {hull.name!r} floats on this sea, and the sea cannot read a hull that reads the sea "
+            "(a dependency cycle): use a hull that does not float on it"
+        )
+    if compat.modifier_input(mod, ident) != hull:
+        compat.set_modifier_input(mod, ident, hull)
+        obj.update_tag()
+
+
+def floats_on(obj, sea) -> bool:
+    """Whether a SeaWater Float modifier of ``obj`` reads ``sea``."""
+    ident = node_groups.groups.socket_identifier
+    return any(
+        mod.type == "NODES"
+        and mod.node_group is not None
+        and mod.node_group.name == node_groups.floating.NAME
+        and compat.modifier_input(mod, ident(mod.node_group, "Sea")) == sea
+        for mod in getattr(obj, "modifiers", ())
+    )
+
+
 def linked_seas(obj):
     """The other seas sharing ``obj``'s wave table (Alt+D, a linked duplicate): one sea, shown twice."""
     if obj.data.users < 2:

@@ -65,6 +65,7 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
                     layout.label(
                         text="Fast playback previews a patch of Size; renders show the horizon sea", icon="INFO"
                     )
+        layout.prop(s, "hull")
         layout.operator("seawater.update_sea", icon="FILE_REFRESH")
         obj = context.active_object
         row = layout.row(align=True)

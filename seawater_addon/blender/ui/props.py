@@ -67,6 +67,16 @@ def _is_camera(_self, obj):
     return isinstance(obj, bpy.types.Object) and obj.type == "CAMERA"
 
 
+def _is_hull(self, obj):
+    """A mesh that neither is a sea nor floats on this one: the sea reads its hull, so either
+    would be a dependency cycle."""
+    from ..sea import sea_object
+
+    if not isinstance(obj, bpy.types.Object) or obj.type != "MESH" or sea_object.is_sea(obj):
+        return False
+    return not sea_object.floats_on(obj, self.id_data)
+
+
 def _annotations(specs, update=None):
     return {s.name: blender_property(s, update) for s in specs}
 
@@ -91,6 +101,13 @@ SEAWATER_PG_sea = type(
                 description="The camera a horizon sea follows (empty: the scene's active camera)",
                 type=bpy.types.Object,
                 poll=_is_camera,
+                update=_sea_changed,
+            ),
+            "hull": bpy.props.PointerProperty(
+                name="Dry Hull",
+                description="A closed mesh (a boat's inner volume) inside which the sea's surface is removed",
+                type=bpy.types.Object,
+                poll=_is_hull,
                 update=_sea_changed,
             ),
             "playback": bpy.props.EnumProperty(

@@ -1,0 +1,138 @@
+"""A dry hull (#18 item 3): the sea's surface inside a closed mesh is removed, in the geometry
+both engines render, so no water shows inside a boat."""
+
+import bmesh
+import bpy
+import numpy as np
+
+from seawater_addon.blender.batch import renderer
+from seawater_addon.blender.look import images
+from seawater_addon.blender.sea import floating, sea_object
+from seawater_addon.core.params import SeaParams
+
+HALF = np.array([0.9, 1.9, 0.45])  # the hull proxy's half extents (a 1.8 x 3.8 x 0.9 m box)
+
+
+def cube(scene, name, size, open_top=False):
+    me = bpy.data.meshes.new(name)
+    bm = bmesh.new()
+    bmesh.ops.create_cube(bm, size=1.0)
+    bmesh.ops.scale(bm, vec=size, verts=bm.verts)
+    if open_top:
+        bmesh.ops.delete(bm, geom=[f for f in bm.faces if f.normal.z > 0.5], context="FACES_ONLY")
+    bm.to_mesh(me)
+    bm.free()
+    obj = bpy.data.objects.new(name, me)
+    scene.collection.objects.link(obj)
+    return obj
+
+
+def choppy_sea(scene):
+    return sea_object.create_sea(
+        scene.collection,
+        SeaParams(extent="PATCH", size=24.0, resolution=97, waves=8, choppiness=0.8, wind_speed=3.0, seed=2),
+    )
+
+
+def surface(sea):
+    dg = bpy.context.evaluated_depsgraph_get()
+    dg.update()
+    me = sea.evaluated_get(dg).data
+    co = np.empty(len(me.vertices) * 3, np.float32)
+    me.vertices.foreach_get("co", co)
+    corners = np.empty(len(me.loops), np.int32)
+    me.loops.foreach_get("vertex_index", corners)
+    return co.reshape(-1, 3), corners.reshape(-1, 4)  # a grid: quads
+
+
+def test_no_face_of_the_sea_lies_inside_the_hull(scene):
+    sea = choppy_sea(scene)
+    co, quads = surface(sea)
+    hull = cube(scene, "Dry Hull", 2.0 * HALF)  # at the origin, across the surface
+    sea.seawater.hull = hull  # as the panel sets it
+    kept_co, kept = surface(sea)
+
+    def inside(q, points):
+        return np.all(np.abs(points[q]) < HALF, axis=-1)  # (faces, 4): which corners are inside
+
+    assert not inside(kept, kept_co).all(axis=1).any(), "a face inside the hull is left"
+    whole = inside(quads, co).all(axis=1)
+    assert whole.sum() > 40  # the test had faces to remove (~80 cells of 0.25 m fit in 1.8 x 3.8 m)
+    assert len(kept) == len(quads) - whole.sum()  # and only those went: no hole outside the hull
+    sea.seawater.hull = None
+    assert len(surface(sea)[1]) == len(quads)
+
+
+def test_a_hull_that_floats_on_its_own_sea_is_refused(scene):
+    """The sea reads the hull and a floating hull reads the sea: Blender would evaluate neither."""
+    sea = choppy_sea(scene)
+    hull = cube(scene, "Dry Hull", 2.0 * HALF)
+    floating.add_float(hull, sea, length=4.0, beam=2.0, draft=0.35)
+    sea.seawater.hull = hull
+    assert "floats on this sea" in sea.seawater.error
+    mod = sea_object.sea_modifier(sea)
+    assert sea_object.compat.modifier_input(mod, _hull_socket(mod)) is None
+    other = choppy_sea(scene)
+    other.seawater.hull = hull  # floating on another sea is fine
+    assert other.seawater.error == ""
+
+
+def _hull_socket(mod):
+    return sea_object.node_groups.groups.socket_identifier(mod.node_group, "Hull")
+
+
+def test_no_water_shows_inside_an_open_box(scene, tmp_path):
+    """Top-down, Cycles: an open box standing in a choppy sea, its inside an emitting red, the sea
+    an emitting blue. Without the hull the water inside the box hides the red floor."""
+    others = [o for o in scene.objects if not o.hide_render]  # the startup cube sits at the origin
+    sea = choppy_sea(scene)
+    boat = cube(scene, "Boat", (2.0, 4.0, 1.0), open_top=True)
+    hull = cube(scene, "Dry Hull", 2.0 * HALF)
+    for obj in (boat, hull):
+        obj.location.z = 0.2  # the floor 0.3 m under the mean surface, the rim 0.7 m above it
+
+    def emission(name, color):
+        mat = bpy.data.materials.new(name)
+        mat.use_nodes = True
+        nt = mat.node_tree
+        nt.nodes.clear()
+        em = nt.nodes.new("ShaderNodeEmission")
+        em.inputs["Color"].default_value = (*color, 1.0)
+        out = nt.nodes.new("ShaderNodeOutputMaterial")
+        nt.links.new(em.outputs[0], out.inputs["Surface"])
+        return mat
+
+    mod = sea_object.sea_modifier(sea)  # the sea's material is its modifier's input
+    ident = sea_object.node_groups.groups.socket_identifier(mod.node_group, "Material")
+    sea_object.compat.set_modifier_input(mod, ident, emission("Sea Blue", (0.0, 0.0, 1.0)))
+    boat.data.materials.append(emission("Boat Red", (1.0, 0.0, 0.0)))
+    hull.hide_render = True
+    cam = bpy.data.objects.new("Top", bpy.data.cameras.new("Top"))
+    scene.collection.objects.link(cam)
+    cam.location = (0.0, 0.0, 12.0)
+    r = scene.render
+    saved = (scene.camera, r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage, scene.cycles.samples)
+    scene.camera = cam
+    r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage = "CYCLES", 32, 32, 100
+    scene.cycles.samples = 4
+    scene.frame_set(17)
+    for o in others:
+        o.hide_render = True
+    try:
+        sea.seawater.hull = hull  # as the panel sets it
+        dry = _inside_of_box(scene, tmp_path / "dry.png")
+        assert (dry[..., 0] > dry[..., 2] + 0.3).all(), "sea pixels inside the hull"
+        sea.seawater.hull = None
+        wet = _inside_of_box(scene, tmp_path / "wet.png")
+        assert (wet[..., 2] > wet[..., 0] + 0.3).any()  # without the hull the water fills the box
+    finally:
+        for o in others:
+            o.hide_render = False
+        scene.camera, r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage, scene.cycles.samples = saved
+
+
+def _inside_of_box(scene, path):
+    """The box's 1.8 x 3.8 m inside less a sea cell (0.25 m) along its walls, where the water may
+    keep to within a cell of them: 0.27 m a pixel in a 32 x 32 render from 12 m."""
+    renderer.render_still(scene, path)
+    return images.read_image(path)[11:21, 14:18, :3]
