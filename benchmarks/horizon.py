@@ -172,9 +172,11 @@ def markdown(rows):
             f"{r['vertex_ratio']:.0f}x / {r['time_ratio']:.0f}x | "
             f"{r['ms_per_mvertex']:.0f} / {r['patch_ms_per_mvertex']:.0f} / {r['ocean_ms_per_mvertex']:.0f} |"
         )
+    verdict = "; ".join(f"{r['height']:g} m: {'met' if r['ms'] <= 33.0 else 'not met'}" for r in rows)
+    vertices = "met" if all(r["vertices"] <= 400_000 for r in rows) else "not met"
     out += [
         "",
-        "Targets (#14): at most 400k vertices (met) and 33 ms a frame on 2 cores (not met from 2 m). The levels "
+        f"Targets (#14): at most 400k vertices ({vertices}) and 33 ms a frame on 2 cores ({verdict}). The levels "
         "themselves (grids, realise, lattice positions, UVs, the detail share) are the one-wave time; each wave "
         "adds a cosine, a sine, its fade and three multiply-adds over every vertex. A wave faded out of every "
         "level (shorter than 2 level-0 spacings) is skipped, which is why the 300 m camera pays for fewer waves. "

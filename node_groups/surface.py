@@ -160,8 +160,20 @@ def _build(tree):
     transmittance = vexp(scale(inp("Absorption", True), -path))
     sun_down = optics.sun_transmittance(L, floor_depth, ior, inp("Absorption", True))  # node_groups/floor.py
     refr_on = inp("Refraction")
-    refl_w = inp("Reflection") * F_view
+    # From under the water (Backfacing) the same closures show another light: Snell's window
+    # through the refraction, weighted 1 - F (F = 1 past the critical angle) and Beer-Lambert along
+    # the view ray's way up to the surface; the water body's light (the body lobe's colour, lit
+    # from above through the surface) fills the rest: the deep water that total internal
+    # reflection shows, and the share the view ray lost, in-scattered. Neither engine absorbs a
+    # camera ray under an open surface in its volume, so both get this here. No glossy
+    # reflection, highlight or foam from below.
+    above = 1.0 - below
+    view_path = Sock(b, b.node("ShaderNodeCameraData", depth=10).outputs["View Distance"])
+    seen = scale(vexp(scale(inp("Absorption", True), -view_path * refr_on)), (1.0 - F_view) * refr_on)
+    refl_w = inp("Reflection") * F_view * above
     deep = scale(splat(1.0) - transmittance, refr_on) + splat(1.0 - refr_on)
+    deep = vmix(deep, splat(1.0) - seen, below)
+    water = _color(b, inp("Water Color", True))
 
     d = 20
     glossy = _shader(b, "ShaderNodeBsdfGlossy", d, Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0, Normal=N)
@@ -169,25 +181,29 @@ def _build(tree):
     # Light scattered back by the water body: a Lambertian lobe whose albedo is the water
     # colour, lit by sun and sky like everything else (so it scales with the light).
     body = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=N_geo)
-    b.link((_color(b, inp("Water Color", True)) * deep).socket, body.inputs["Color"])
+    b.link((water * deep).socket, body.inputs["Color"])
+    # A reflection lobe is lit from the viewer's side only, the water's from below (both engines):
+    # there the body is a Translucent lobe, lit through the surface.
+    body_either = _shader(b, "ShaderNodeMixShader", d + 1, Fac=below)
+    translucent = _shader(b, "ShaderNodeBsdfTranslucent", d, Normal=N)
+    b.link((water * deep).socket, translucent.inputs["Color"])
+    _pair(b, body_either, body.outputs["BSDF"], translucent.outputs["BSDF"])
     highlight = _shader(b, "ShaderNodeEmission", d + 3)
-    b.link((_color(b, inp("Sun Color", True)) * splat(spec * inp("Specular"))).socket, highlight.inputs["Color"])
+    sun_light = splat(spec * inp("Specular") * above)
+    b.link((_color(b, inp("Sun Color", True)) * sun_light).socket, highlight.inputs["Color"])
     highlight.inputs["Strength"].default_value = 1.0
     foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=1.0, Normal=N_geo)
     b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
-    foam_fac = inp("Foam") * inp("Foam Amount")
+    foam_fac = inp("Foam") * inp("Foam Amount") * above
 
-    def surface_shader(refraction_color, floor_plane=False):
+    def surface_shader(refraction_color, water_body, floor_plane=False):
         """foam_mix(refl F Glossy + (1 - refl F)(refraction + body) + highlight); with
         ``floor_plane`` the refraction is, where Floor Plane is 1, the known floor: a diffuse lobe
         facing up (lit by the sun and sky at the surface, as the floor is through the water)
-        of Floor Color times the water's transmittance."""
+        of Floor Color times the water's transmittance. From below the refraction is the window."""
         refraction = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
         refraction.distribution = "SHARP" if "SHARP" in _enum(refraction, "distribution") else "GGX"
-        if isinstance(refraction_color, Sock):
-            b.link(refraction_color.socket, refraction.inputs["Color"])
-        else:
-            refraction.inputs["Color"].default_value = refraction_color
+        b.link(vmix(refraction_color, seen, below).socket, refraction.inputs["Color"])
         through = refraction.outputs["BSDF"]
         if floor_plane:
             up = b.node("ShaderNodeCombineXYZ", depth=d - 1)  # a linked normal: an unlinked one is ignored
@@ -195,13 +211,13 @@ def _build(tree):
             floor = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=Sock(b, up.outputs["Vector"], True))
             lit = _color(b, inp("Floor Color", True)) * sun_down  # as the floor's own material has it
             b.link((lit * refraction_color).socket, floor.inputs["Color"])
-            pick = _shader(b, "ShaderNodeMixShader", d + 1, Fac=clamp(inp("Floor Plane"), 0.0, 1.0))
+            pick = _shader(b, "ShaderNodeMixShader", d + 1, Fac=clamp(inp("Floor Plane"), 0.0, 1.0) * above)
             _pair(b, pick, refraction.outputs["BSDF"], floor.outputs["BSDF"])
             through = pick.outputs["Shader"]
         refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
         add_body = _shader(b, "ShaderNodeAddShader", d + 2)
-        _pair(b, add_body, through, body.outputs["BSDF"])
-        _pair(b, refr_mix, body.outputs["BSDF"], add_body.outputs["Shader"])
+        _pair(b, add_body, through, water_body)
+        _pair(b, refr_mix, water_body, add_body.outputs["Shader"])
         fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=refl_w)
         _pair(b, fres, refr_mix.outputs["Shader"], glossy.outputs["BSDF"])
         lit = _shader(b, "ShaderNodeAddShader", d + 4)
@@ -210,31 +226,8 @@ def _build(tree):
         _pair(b, foam_mix, lit.outputs["Shader"], foam_bsdf.outputs["BSDF"])
         return foam_mix.outputs["Shader"]
 
-    # From under the water (both engines alike): Snell's window, the sky refracted through the
-    # surface within asin(1/n) of the normal, weighted 1 - F; outside it total internal reflection
-    # (F = 1) of the deep water, which is the water body's light (a Translucent lobe of albedo
-    # Water Color, lit through the surface from above as the body lobe is lit from above); and
-    # Beer-Lambert along the view ray's way up to the surface, whose lost share is in-scattered
-    # water light (a fog of the same colour). Neither engine absorbs a camera ray under an open
-    # surface in its volume, so this is applied here in both.
-    view_path = Sock(b, b.node("ShaderNodeCameraData", depth=d - 2).outputs["View Distance"])
-    t_view = vexp(scale(inp("Absorption", True), -view_path * refr_on))
-    seen = scale(t_view, (1.0 - F_view) * refr_on)  # what of the window reaches the camera
-    window = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
-    window.distribution = "SHARP" if "SHARP" in _enum(window, "distribution") else "GGX"
-    b.link(seen.socket, window.inputs["Color"])
-    fog = _shader(b, "ShaderNodeBsdfTranslucent", d, Normal=N)
-    b.link((_color(b, inp("Water Color", True)) * (splat(1.0) - seen)).socket, fog.inputs["Color"])
-    under = _shader(b, "ShaderNodeAddShader", d + 1)
-    _pair(b, under, window.outputs["BSDF"], fog.outputs["BSDF"])
-
-    def seen_from(above):
-        pick = _shader(b, "ShaderNodeMixShader", d + 6, Fac=below)
-        _pair(b, pick, above, under.outputs["Shader"])
-        return pick.outputs["Shader"]
-
-    at_surface = seen_from(surface_shader(transmittance, floor_plane=True))
-    through_volume = seen_from(surface_shader((1.0, 1.0, 1.0, 1.0)))
+    at_surface = surface_shader(transmittance, body_either.outputs["Shader"], floor_plane=True)
+    through_volume = surface_shader(splat(1.0), body_either.outputs["Shader"])
 
     # The volume: absorption coefficient sigma_a = Density * (1 - Color) per channel.
     absorb = inp("Absorption", True)
