@@ -112,8 +112,10 @@ def test_no_water_shows_inside_an_open_box(scene, tmp_path):
     cam.location = (0.0, 0.0, 12.0)
     r = scene.render
     saved = (scene.camera, r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage, scene.cycles.samples)
+    saved_format = r.image_settings.file_format  # a scene another test made current may write EXR
     scene.camera = cam
     r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage = "CYCLES", 32, 32, 100
+    r.image_settings.file_format = "PNG"
     scene.cycles.samples = 4
     scene.frame_set(17)
     for o in others:
@@ -129,6 +131,7 @@ def test_no_water_shows_inside_an_open_box(scene, tmp_path):
         for o in others:
             o.hide_render = False
         scene.camera, r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage, scene.cycles.samples = saved
+        r.image_settings.file_format = saved_format
 
 
 def _inside_of_box(scene, path):
