@@ -166,44 +166,47 @@ def _build(tree):
     # from above through the surface) fills the rest: the deep water that total internal
     # reflection shows, and the share the view ray lost, in-scattered. Neither engine absorbs a
     # camera ray under an open surface in its volume, so both get this here. No glossy
-    # reflection, highlight or foam from below.
-    above = 1.0 - below
+    # reflection, highlight or foam from below. In Cycles only camera rays take it: a ray that
+    # meets the surface from below after a bounce (off the floor) travels in the volume, which
+    # absorbs it, and takes the surface's own Fresnel mix of reflection and refraction.
     view_path = Sock(b, b.node("ShaderNodeCameraData", depth=10).outputs["View Distance"])
     seen = scale(vexp(scale(inp("Absorption", True), -view_path * refr_on)), (1.0 - F_view) * refr_on)
-    refl_w = inp("Reflection") * F_view * above
-    deep = scale(splat(1.0) - transmittance, refr_on) + splat(1.0 - refr_on)
-    deep = vmix(deep, splat(1.0) - seen, below)
+    deep_above = scale(splat(1.0) - transmittance, refr_on) + splat(1.0 - refr_on)
     water = _color(b, inp("Water Color", True))
+    light_path = b.node("ShaderNodeLightPath", depth=10)
+    camera_ray = Sock(b, light_path.outputs["Is Camera Ray"])
+    foam_fac = inp("Foam") * inp("Foam Amount")
 
     d = 20
     glossy = _shader(b, "ShaderNodeBsdfGlossy", d, Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0, Normal=N)
     glossy.distribution = "SHARP" if "SHARP" in _enum(glossy, "distribution") else "GGX"
-    # Light scattered back by the water body: a Lambertian lobe whose albedo is the water
-    # colour, lit by sun and sky like everything else (so it scales with the light).
-    body = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=N_geo)
-    b.link((water * deep).socket, body.inputs["Color"])
-    # A reflection lobe is lit from the viewer's side only, the water's from below (both engines):
-    # there the body is a Translucent lobe, lit through the surface.
-    body_either = _shader(b, "ShaderNodeMixShader", d + 1, Fac=below)
-    translucent = _shader(b, "ShaderNodeBsdfTranslucent", d, Normal=N)
-    b.link((water * deep).socket, translucent.inputs["Color"])
-    _pair(b, body_either, body.outputs["BSDF"], translucent.outputs["BSDF"])
-    highlight = _shader(b, "ShaderNodeEmission", d + 3)
-    sun_light = splat(spec * inp("Specular") * above)
-    b.link((_color(b, inp("Sun Color", True)) * sun_light).socket, highlight.inputs["Color"])
-    highlight.inputs["Strength"].default_value = 1.0
     foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=1.0, Normal=N_geo)
     b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
-    foam_fac = inp("Foam") * inp("Foam Amount") * above
 
-    def surface_shader(refraction_color, water_body, floor_plane=False):
-        """foam_mix(refl F Glossy + (1 - refl F)(refraction + body) + highlight); with
-        ``floor_plane`` the refraction is, where Floor Plane is 1, the known floor: a diffuse lobe
-        facing up (lit by the sun and sky at the surface, as the floor is through the water)
-        of Floor Color times the water's transmittance. From below the refraction is the window."""
+    def surface_shader(refraction_color, under, floor_plane=False):
+        """foam_mix(refl F Glossy + (1 - refl F)(refraction + body) + highlight), seen from below
+        where ``under`` is 1; with ``floor_plane`` the refraction is, where Floor Plane is 1, the
+        known floor: a diffuse lobe facing up (lit by the sun and sky at the surface, as the floor
+        is through the water) of Floor Color times the water's transmittance."""
+        above = 1.0 - under
+        deep = vmix(deep_above, splat(1.0) - seen, under)
+        # Light scattered back by the water body: a Lambertian lobe whose albedo is the water
+        # colour, lit by sun and sky like everything else (so it scales with the light). A
+        # reflection lobe is lit from the viewer's side only: from below the body is a Translucent
+        # lobe, lit through the surface.
+        body = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=N_geo)
+        b.link((water * deep).socket, body.inputs["Color"])
+        translucent = _shader(b, "ShaderNodeBsdfTranslucent", d, Normal=N)
+        b.link((water * deep).socket, translucent.inputs["Color"])
+        water_body = _shader(b, "ShaderNodeMixShader", d + 1, Fac=under)
+        _pair(b, water_body, body.outputs["BSDF"], translucent.outputs["BSDF"])
+        highlight = _shader(b, "ShaderNodeEmission", d + 3, Strength=1.0)
+        sun_light = splat(spec * inp("Specular") * above)
+        b.link((_color(b, inp("Sun Color", True)) * sun_light).socket, highlight.inputs["Color"])
+
         refraction = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
         refraction.distribution = "SHARP" if "SHARP" in _enum(refraction, "distribution") else "GGX"
-        b.link(vmix(refraction_color, seen, below).socket, refraction.inputs["Color"])
+        b.link(vmix(refraction_color, seen, under).socket, refraction.inputs["Color"])
         through = refraction.outputs["BSDF"]
         if floor_plane:
             up = b.node("ShaderNodeCombineXYZ", depth=d - 1)  # a linked normal: an unlinked one is ignored
@@ -216,25 +219,24 @@ def _build(tree):
             through = pick.outputs["Shader"]
         refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
         add_body = _shader(b, "ShaderNodeAddShader", d + 2)
-        _pair(b, add_body, through, water_body)
-        _pair(b, refr_mix, water_body, add_body.outputs["Shader"])
-        fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=refl_w)
+        _pair(b, add_body, through, water_body.outputs["Shader"])
+        _pair(b, refr_mix, water_body.outputs["Shader"], add_body.outputs["Shader"])
+        fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=inp("Reflection") * F_view * above)
         _pair(b, fres, refr_mix.outputs["Shader"], glossy.outputs["BSDF"])
         lit = _shader(b, "ShaderNodeAddShader", d + 4)
         _pair(b, lit, fres.outputs["Shader"], highlight.outputs["Emission"])
-        foam_mix = _shader(b, "ShaderNodeMixShader", d + 5, Fac=foam_fac)
+        foam_mix = _shader(b, "ShaderNodeMixShader", d + 5, Fac=foam_fac * above)
         _pair(b, foam_mix, lit.outputs["Shader"], foam_bsdf.outputs["BSDF"])
         return foam_mix.outputs["Shader"]
 
-    at_surface = surface_shader(transmittance, body_either.outputs["Shader"], floor_plane=True)
-    through_volume = surface_shader(splat(1.0), body_either.outputs["Shader"])
+    at_surface = surface_shader(transmittance, below, floor_plane=True)
+    through_volume = surface_shader(splat(1.0), below * camera_ray)
 
     # The volume: absorption coefficient sigma_a = Density * (1 - Color) per channel.
     absorb = inp("Absorption", True)
     a_max = maximum(
         maximum(maximum(dot(absorb, (1.0, 0.0, 0.0)), dot(absorb, (0.0, 1.0, 0.0))), dot(absorb, (0.0, 0.0, 1.0))), 1e-6
     )
-    light_path = b.node("ShaderNodeLightPath", depth=d)
     not_shadow = 1.0 - Sock(b, light_path.outputs["Is Shadow Ray"])
     volume = _shader(b, "ShaderNodeVolumeAbsorption", d + 2)
     b.link((splat(1.0) - scale(absorb, 1.0 / a_max)).socket, volume.inputs["Color"])
