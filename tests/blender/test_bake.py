@@ -50,13 +50,18 @@ def test_the_baked_sea_is_the_live_sea_and_ignores_later_edits(scene, sea):
 
 
 def test_a_packed_bake_plays_from_the_saved_file(scene, sea, tmp_path):
+    unbaked = tmp_path / "unbaked.blend"
+    bpy.data.libraries.write(str(unbaked), {sea})  # the sea and what it uses, not the session's other tests
     assert bpy.ops.seawater.bake_sea() == {"FINISHED"}
     scene.frame_set(4)
     want = sea_object.evaluated_positions(sea).copy()
     path = tmp_path / "baked.blend"
-    bpy.data.libraries.write(str(path), {sea})  # the sea and what it uses, not the session's other tests
-    size = path.stat().st_size
-    assert size < bake_plan.bake_bytes(24 * 24, 6) + 2 * 2**20  # the estimate bounds the bake (+ the file)
+    bpy.data.libraries.write(str(path), {sea})
+    # What the bake adds to the file, against the estimate that refuses bakes too big to keep. It
+    # leaves out each frame's few fixed bytes: measured 146-148 kB against 138 kB at 24^2 x 6
+    # frames in 4.5, 5.0 and 5.2. (Measured against the whole file, the groups' growth hid it.)
+    grown = path.stat().st_size - unbaked.stat().st_size
+    assert 0.8 * bake_plan.bake_bytes(24 * 24, 6) < grown < 1.25 * bake_plan.bake_bytes(24 * 24, 6)
     bpy.ops.seawater.free_bake()
     # the file's copy of the sea, appended: its bake comes with it, packed in the modifier
     with bpy.data.libraries.load(str(path)) as (_src, dst):
