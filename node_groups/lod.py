@@ -62,14 +62,9 @@ def level_spacing(s0, level):
     return s0 * exp2(level)
 
 
-def level_center(c, spacing):
-    """The camera coordinate c snapped to the lattice of twice the level's spacing, so the level's
-    edges lie on the next level's lattice."""
-    return center_index(c, spacing) * spacing
-
-
 def center_index(c, spacing):
-    """level_center in lattice steps: an even integer (exact in a float, unlike a quotient)."""
+    """The camera coordinate c snapped to the lattice of twice the level's spacing (so the level's
+    edges lie on the next level's lattice), in lattice steps: an even integer, exact in a float."""
     return 2.0 * floor(c / (2.0 * spacing) + 0.5)
 
 

@@ -31,7 +31,6 @@ def update_sea(obj, scene=None) -> bool:
         params = sea_object.params_of(obj)
         sea_object.apply_params(obj, params)
         camera_follow.update_inputs(obj, scene)
-        sea_object.set_hull_input(obj, s.hull)
         # A linked duplicate shares the wave table, so it is the same sea: it gets the settings too.
         for linked in sea_object.linked_seas(obj):
             sea_object.set_params(linked, params)
@@ -42,6 +41,7 @@ def update_sea(obj, scene=None) -> bool:
         if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
             shading.derive_material(material, params, scene)
             sea_object.set_map_band(obj, material)
+        sea_object.set_hull_input(obj, s.hull)  # last: a refused hull leaves the rest derived
         s.error = ""
         if s.playback == "NUMPY":
             fast_playback.update(obj, scene)
