@@ -67,6 +67,18 @@ SECTIONS = {
         Spec("color", tuple, (0.8, 0.8, 0.8), length=3, doc="Sphere base colour"),
         *NORMAL_MAP_SPECS,
     ),
+    "boat": (
+        Spec("enabled", bool, False, doc="Float an open boat on the sea (the scene builder's hull shape)"),
+        Spec("length", float, 5.0, 0.5, 200.0, doc="Length overall, metres (the bow points along the heading)"),
+        Spec("beam", float, 2.0, 0.2, 50.0, doc="Width, metres"),
+        Spec("depth", float, 1.0, 0.1, 20.0, doc="Keel to rim, metres"),
+        Spec("draft", float, 0.4, 0.0, 20.0, doc="Keel below the waterline, metres"),
+        Spec("damping", float, 0.5, 0.0, 60.0, doc="Time constant of the float's low-pass, seconds (0: none)"),
+        Spec("location", tuple, (0.0, 0.0), length=2, doc="Where it floats (x, y), metres"),
+        Spec("heading", float, 0.0, -360.0, 360.0, doc="Direction of the bow, degrees anticlockwise from +Y"),
+        Spec("color", tuple, (0.75, 0.22, 0.12), length=3, doc="Hull colour, linear RGB"),
+        Spec("dry_hull", bool, True, doc="Remove the sea's surface inside the hull (no water in the cockpit)"),
+    ),
 }
 SEA_EXTRA = (Spec("enabled", bool, True, doc="Add the sea"),)
 
@@ -85,6 +97,7 @@ class SceneSpec:
     sea: SeaParams
     sea_enabled: bool
     shading: dict
+    boat: dict
 
     def warnings(self) -> list:
         """What the file asks for that works but is probably not meant, one line each."""
@@ -147,6 +160,12 @@ def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
     if not isinstance(shading_raw, dict):
         raise ParameterError(f"{path}: [shading]: expected a table, got {type(shading_raw).__name__}")
     shading = check_shading({**base["shading"], **shading_raw}, f"{path}: [shading] ")
+    if sec["boat"]["enabled"] and not extra["enabled"]:
+        raise ParameterError(f"{path}: [boat] enabled: a boat needs the sea ([sea] enabled = true)")
+    if sec["boat"]["draft"] >= sec["boat"]["depth"]:
+        raise ParameterError(
+            f"{path}: [boat] draft: expected less than depth ({sec['boat']['depth']:g} m), got {sec['boat']['draft']:g}"
+        )
     if sec["floor"]["enabled"]:
         if "floor_depth" in shading_raw:
             raise ParameterError(f"{path}: [shading] floor_depth: set by [floor] depth when the floor is enabled")
@@ -164,6 +183,7 @@ def parse_scene(data: dict, path: str = "<scene>") -> SceneSpec:
         sea,
         extra["enabled"],
         shading,
+        sec["boat"],
     )
 
 
@@ -196,6 +216,7 @@ def reference_markdown() -> str:
         ("shading", SHADING_SPECS),
         ("floor", SECTIONS["floor"]),
         ("sphere", SECTIONS["sphere"]),
+        ("boat", SECTIONS["boat"]),
         ("render", SECTIONS["render"]),
     ]
     out = [

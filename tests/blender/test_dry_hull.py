@@ -63,33 +63,45 @@ def test_no_face_of_the_sea_lies_inside_the_hull(scene):
     assert len(surface(sea)[1]) == len(quads)
 
 
-def test_a_hull_that_floats_on_its_own_sea_is_refused(scene):
-    """The sea reads the hull and a floating hull reads the sea: Blender would evaluate neither."""
+def test_a_hull_that_floats_on_its_own_sea_stays_dry(scene):
+    """The sea reads the hull and the hull floats on the sea: the float reads the sea's Waves
+    object, not its surface, so there is no dependency cycle and the cut follows the moved hull."""
     sea = choppy_sea(scene)
     hull = cube(scene, "Dry Hull", 2.0 * HALF)
     floating.add_float(hull, sea, length=4.0, beam=2.0, draft=0.35)
     sea.seawater.hull = hull
-    assert "floats on this sea" in sea.seawater.error
-    mod = sea_object.sea_modifier(sea)
-    assert sea_object.compat.modifier_input(mod, _hull_socket(mod)) is None
-    other = choppy_sea(scene)
-    other.seawater.hull = hull  # floating on another sea is fine
-    assert other.seawater.error == ""
+    assert sea.seawater.error == ""
+    rest = np.array([v.co[:] for v in hull.data.vertices])
+    for frame in (5, 40):
+        scene.frame_set(frame)
+        co, quads = surface(sea)
+        moved = np.array([v.co[:] for v in hull.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices])
+        assert np.abs(moved - rest).max() > 0.05  # it floats
+        r, t = _rigid(rest, moved)
+        local = (co - t) @ r  # the sea's vertices in the hull's rest frame
+        inside = np.all(np.abs(local[quads]) < HALF, axis=-1).all(axis=1)
+        assert not inside.any(), f"frame {frame}: {inside.sum()} faces inside the floating hull"
+        assert len(quads) < 96 * 96 - 40  # the cut removed the faces under the hull (a 96 x 96 grid)
 
 
-def _hull_socket(mod):
-    return sea_object.node_groups.groups.socket_identifier(mod.node_group, "Hull")
+def _rigid(before, after):
+    """Rotation R and translation t with after = R before + t (Kabsch)."""
+    c0, c1 = before.mean(0), after.mean(0)
+    u, _, vt = np.linalg.svd((before - c0).T @ (after - c1))
+    r = (u @ vt).T
+    return r, c1 - r @ c0
 
 
 def test_no_water_shows_inside_an_open_box(scene, tmp_path):
-    """Top-down, Cycles: an open box standing in a choppy sea, its inside an emitting red, the sea
-    an emitting blue. Without the hull the water inside the box hides the red floor."""
+    """Top-down, Cycles: an open box floating on a choppy sea (a dry hull floating with it), its
+    inside an emitting red, the sea an emitting blue. Without the hull the water inside the box
+    hides the red floor."""
     others = [o for o in scene.objects if not o.hide_render]  # the startup cube sits at the origin
     sea = choppy_sea(scene)
     boat = cube(scene, "Boat", (2.0, 4.0, 1.0), open_top=True)
     hull = cube(scene, "Dry Hull", 2.0 * HALF)
-    for obj in (boat, hull):
-        obj.location.z = 0.2  # the floor 0.3 m under the mean surface, the rim 0.7 m above it
+    for obj in (boat, hull):  # the floor 0.3 m under the surface, the rim 0.7 m above it
+        floating.add_float(obj, sea, length=4.0, beam=2.0, draft=-0.2)
 
     def emission(name, color):
         mat = bpy.data.materials.new(name)

@@ -73,11 +73,14 @@ def test_a_hull_heaves_pitches_and_rolls_with_height_at(scene, reliability):
         }
         heave = sum(h.values()) / 4 - draft
         pitch, roll = math.atan2(h["bow"] - h["stern"], LENGTH), math.atan2(h["port"] - h["stb"], BEAM)
-        # Euler XYZ (pitch about X, then roll about Y): R = Ry(roll) Rx(pitch)
-        got_pitch = math.atan2(r[2, 1], r[1, 1])
-        got_roll = math.atan2(r[0, 2], r[0, 0])
-        assert abs(t[2] - heave) < 1e-3, (frame, t[2], heave)
-        assert abs(math.degrees(got_pitch - pitch)) < 0.5 and abs(math.degrees(got_roll - roll)) < 0.5, frame
+        # Euler XYZ (pitch about X, then roll about Y): R = Ry(roll) Rx(pitch), whose row 1 is
+        # (0, cos pitch, -sin pitch) and column 0 (cos roll, 0, -sin roll)
+        got_pitch = math.atan2(-r[1, 2], r[1, 1])
+        got_roll = math.atan2(-r[2, 0], r[0, 0])
+        # The float evaluates the same height field as height_at (in float32): 1e-4 m, and the
+        # angles that 1e-4 m over the hull's length and beam allow.
+        assert abs(t[2] - heave) < 1e-4, (frame, t[2], heave)
+        assert abs(math.degrees(got_pitch - pitch)) < 0.01 and abs(math.degrees(got_roll - roll)) < 0.01, frame
         seen.append((heave, math.degrees(pitch), math.degrees(roll)))
     heaves, pitches, rolls = np.array(seen).T
     assert np.ptp(heaves) > 0.3 and np.ptp(pitches) > 2.0 and np.ptp(rolls) > 2.0  # it really rides waves
@@ -85,8 +88,8 @@ def test_a_hull_heaves_pitches_and_rolls_with_height_at(scene, reliability):
 
 
 def test_a_hull_rides_a_horizon_sea(scene):
-    # The rays hit the horizon sea's rendered mesh, coarser than the analytic surface near the
-    # camera: measured 2-15 mm from height_at 7 m from the startup camera (docs/effects.md).
+    # The float evaluates the height field, not the horizon sea's coarser mesh: it agrees with
+    # height_at as on a patch (rays at the mesh were 2-15 mm off 7 m from this camera).
     # The sea's detail follows the camera: the test's own, where the startup scene has one.
     cam = bpy.data.objects.new("float camera", bpy.data.cameras.new("float camera"))
     scene.collection.objects.link(cam)
@@ -117,7 +120,7 @@ def _ride_horizon(scene):
         ev.to_mesh_clear()
         hull_points = [(0, LENGTH / 2), (0, -LENGTH / 2), (-BEAM / 2, 0), (BEAM / 2, 0)]
         want.append(np.mean([api.height_at(sea, x0 + dx, y0 + dy, frame) for dx, dy in hull_points]) - 0.2)
-    assert np.ptp(want) > 0.3 and np.max(np.abs(np.subtract(got, want))) < 0.02, (got, want)
+    assert np.ptp(want) > 0.3 and np.max(np.abs(np.subtract(got, want))) < 1e-4, (got, want)
 
 
 def test_a_saved_file_floats_the_hull_without_the_addon(scene, tmp_path):
@@ -146,3 +149,53 @@ def test_float_on_sea_needs_a_sea_and_something_to_float(scene):
     assert not bpy.ops.seawater.add_float.poll()
     with pytest.raises(ParameterError, match="sea: expected a sea object"):
         floating.add_float(hull, hull)
+
+
+def _evaluated(obj):
+    ev = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    me = ev.to_mesh()
+    out = np.array([v.co[:] for v in me.vertices])
+    ev.to_mesh_clear()
+    return out
+
+
+def test_damping_low_passes_the_motion_over_past_instants(scene):
+    # A sea moved and turned (the float works in the sea's own space) and a float with 1.5 s of
+    # damping: its heave is the exponentially weighted mean of height_at over 8 past instants
+    # (node_groups.floating: w_k = exp(-3k/8), instants 3 * 1.5 s / 8 apart), less the draft.
+    sea = sea_object.create_sea(
+        scene.collection,
+        SeaParams(extent="PATCH", size=80.0, resolution=64, choppiness=0.6, waves=16, seed=5, time_scale=1.3),
+    )
+    sea.location = (5.0, -3.0, 0.4)
+    sea.rotation_euler = (0.0, 0.0, math.radians(30.0))
+    x0, y0, damping, draft = -4.0, 6.0, 1.5, 0.25
+    hull = box(scene, (x0, y0, 0.0))
+    floating.add_float(hull, sea, draft=draft, damping=damping)
+    still = box(scene, (x0, y0, 0.0))
+    floating.add_float(still, sea, draft=draft)
+    rest = np.array([v.co[:] for v in hull.data.vertices])
+    fps = scene.render.fps / scene.render.fps_base
+    step = 3.0 * damping / 8.0 * fps  # frames between the instants
+    w = np.exp(-3.0 * np.arange(8) / 8.0)
+    hull_points = [(0, LENGTH / 2), (0, -LENGTH / 2), (-BEAM / 2, 0), (BEAM / 2, 0)]
+    damped, undamped = [], []
+    for frame in range(30, 130, 10):
+        scene.frame_set(frame)
+        got = rigid_motion(rest, _evaluated(hull))[1][2]
+        past = [
+            np.mean([api.height_at(sea, x0 + dx, y0 + dy, frame - k * step) for dx, dy in hull_points])
+            for k in range(8)
+        ]
+        want = float(np.dot(w, past) / w.sum()) - draft
+        assert abs(got - want) < 1e-4, (frame, got, want)
+        damped.append(got)
+        undamped.append(rigid_motion(rest, _evaluated(still))[1][2])
+    # a low-pass: the damped hull heaves less than the one that rides the surface as it is
+    assert np.std(damped) < 0.8 * np.std(undamped), (np.std(damped), np.std(undamped))
+
+
+def test_a_float_saved_by_the_previous_version_floats_the_same_after_loading(tmp_path):
+    res = run_check("old_float_check.py", tmp_path / "old_float.blend")
+    assert res["version"] == node_groups.floating.VERSION and res["sea"] == "Sea"
+    assert res["moved"] > 0.05 and res["max_error"] < 1e-6, res

@@ -70,7 +70,7 @@ def test_random_documents_never_crash_the_loader(reliability):
     rng = np.random.default_rng(20261213)
     outcomes = {"ok": 0, "error": 0}
     t0 = time.perf_counter()
-    for _ in range(3000):
+    for _ in range(6000):  # one table more, fewer valid documents: 29 of 3000 with [boat]
         doc = random_document(rng)
         try:
             parse_scene(doc, "fuzz.toml")

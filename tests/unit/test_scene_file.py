@@ -40,6 +40,9 @@ def test_defaults_fill_missing_sections():
         ({"sea": 3}, "f.toml: [sea]: expected a table, got int"),
         ({"lights": {}}, "f.toml: lights: unknown key"),
         ({"render": {"frame_start": 5, "frame_end": 2}}, "f.toml: [render] frame_end: expected >= frame_start"),
+        ({"boat": {"enabled": True}, "sea": {"enabled": False}}, "f.toml: [boat] enabled: a boat needs the sea"),
+        ({"boat": {"depth": 1.0, "draft": 1.2}}, "f.toml: [boat] draft: expected less than depth (1 m), got 1.2"),
+        ({"boat": {"location": [1, 2, 3]}}, "f.toml: [boat] location: expected a list of 2 numbers"),
     ],
 )
 def test_bad_keys_and_values_are_named(doc, message):

@@ -10,11 +10,12 @@ from typing import cast
 import bpy
 from mathutils import Vector
 
+from ...core import hull_shape
 from ...core.scene_file import SceneSpec
 from .. import compat
 from ..look import floor, shading, sphere
 from ..look.node_build import new_node
-from ..sea import camera_follow, caustics_floor, sea_object, sun_link
+from ..sea import camera_follow, caustics_floor, floating, sea_object, sun_link
 from . import render_setup
 
 
@@ -88,6 +89,8 @@ def _fill(scene, spec: SceneSpec):
             floor.show_floor(sea, floor_obj)
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
+    if spec.boat["enabled"] and sea is not None:
+        _boat(scene, spec, sea)
     render_setup.configure(
         scene,
         r["engine"],
@@ -98,6 +101,45 @@ def _fill(scene, spec: SceneSpec):
         deterministic=True,
     )
     return scene
+
+
+WALL = 0.05  # the boat's shell, metres
+
+
+def _boat(scene, spec: SceneSpec, sea):
+    """An open boat floating on the sea, and its dry hull floating with it (the same float
+    settings move both alike), so no water shows in the cockpit."""
+    b = spec.boat
+    size = (b["length"], b["beam"], b["depth"], b["draft"])
+
+    def mesh_object(name, shape, material=None):
+        verts, faces = shape
+        me = bpy.data.meshes.new(name)
+        me.from_pydata([tuple(v) for v in verts], [], faces)
+        me.validate()
+        if material is not None:
+            me.materials.append(material)
+        obj = bpy.data.objects.new(name, me)
+        obj.location = (*b["location"], 0.0)
+        obj.rotation_euler.z = math.radians(b["heading"])
+        scene.collection.objects.link(obj)
+        return obj
+
+    mat = compat.new_material(spec.name + " Hull")
+    bsdf = mat.node_tree.nodes.get("Principled BSDF") if mat.node_tree is not None else None
+    if bsdf is not None:
+        bsdf.inputs["Base Color"].default_value = (*b["color"], 1.0)
+        bsdf.inputs["Roughness"].default_value = 0.45
+    boat = mesh_object(spec.name + " Boat", hull_shape.open_hull(*size), mat)
+    shell = cast(bpy.types.SolidifyModifier, boat.modifiers.new("Shell", "SOLIDIFY"))
+    shell.thickness, shell.offset = WALL, -1.0  # inwards: the outside is the modelled hull
+    floating.add_float(boat, sea, length=b["length"], beam=b["beam"], draft=0.0, damping=b["damping"])
+    if b["dry_hull"]:
+        hull = mesh_object(spec.name + " Dry Hull", hull_shape.dry_hull(*size, WALL))
+        hull.hide_render, hull.display_type = True, "WIRE"
+        floating.add_float(hull, sea, length=b["length"], beam=b["beam"], draft=0.0, damping=b["damping"])
+        sea.seawater.hull = hull
+    return boat
 
 
 def _floor(scene, spec: SceneSpec, sea):

@@ -14,7 +14,7 @@ from bpy.app.handlers import persistent
 
 from ...core.params import ParameterError
 from ..look import shading
-from . import camera_follow, fast_playback, migrate, sea_object, sun_link
+from . import camera_follow, fast_playback, floating, migrate, sea_object, sun_link
 
 
 def _scene_of(obj):
@@ -59,6 +59,7 @@ def on_load(_filepath=None):
     # the failure is reported on stderr, the file stays as it was saved.
     try:
         patches, manual_foam = migrate.seas_before_extent(), migrate.seas_before_foam_auto()
+        old_floats = floating.floats_before_waves()
         if migrate.migrate():
             for obj in patches:
                 sea_object.set_extent(obj, "PATCH")
@@ -67,6 +68,7 @@ def on_load(_filepath=None):
             for obj in bpy.data.objects:
                 if sea_object.is_sea(obj):
                     update_sea(obj)
+            floating.relink(old_floats)  # after update_sea: the wave tables carry the sea columns
         migrate.merge_duplicates()
     except Exception:  # noqa: BLE001  reported, not hidden
         print("seawater: could not bring this file's sea node groups up to date:", file=sys.stderr)

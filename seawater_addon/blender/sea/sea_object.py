@@ -21,6 +21,7 @@ from ..look import shading
 from . import migrate
 
 sea_group = node_groups.sea
+floating_group = node_groups.floating
 MODIFIER = "SeaWater"
 
 # Modifier inputs fed from object settings: socket name -> SeaParams field.
@@ -75,11 +76,14 @@ class ActiveSeaPoll:
         return True
 
 
-def write_wave_table(mesh, waves: W.WaveSet):
-    """One vertex per wave carrying the wave's columns as float point attributes."""
+def write_wave_table(mesh, waves: W.WaveSet, params: SeaParams):
+    """One vertex per wave carrying the wave's columns as float point attributes, and on every
+    row the sea's own settings a float needs to evaluate the same surface (its choppiness and
+    clock: node_groups.floating.SEA_COLUMNS), so floats follow every edit of the sea."""
     mesh.clear_geometry()
     mesh.vertices.add(len(waves))
-    for name, column in waves.table().items():
+    columns = {**waves.table(), **{c: np.full(len(waves), getattr(params, c)) for c in floating_group.SEA_COLUMNS}}
+    for name, column in columns.items():
         attr = mesh.attributes.new(name, "FLOAT", "POINT")
         attr.data.foreach_set("value", np.ascontiguousarray(column, np.float32))
     mesh.update()
@@ -88,8 +92,26 @@ def write_wave_table(mesh, waves: W.WaveSet):
 def apply_params(obj, params: SeaParams):
     """Push validated settings into the object's wave table and modifier."""
     check_grid_fits(params.resolution, params.resolution)
-    write_wave_table(obj.data, W.make_waves_cached(params))
+    write_wave_table(obj.data, W.make_waves_cached(params), params)
     set_modifier_inputs(obj, params)
+
+
+def waves_object(sea):
+    """The sea's *Waves* object, made when first needed: a mesh object sharing the sea's wave
+    table, parented to the sea with no modifier, so floats read the waves (and the sea's
+    transform) without reading the sea's surface, which may be cut by their own dry hull."""
+    s = sea.seawater
+    obj = s.waves_object
+    if obj is not None and obj.data == sea.data and obj.parent == sea and not obj.modifiers:
+        return obj
+    obj = bpy.data.objects.new(sea.name + " Waves", sea.data)
+    obj.parent = sea
+    obj.hide_render = True  # one vertex per wave, no faces: nothing to draw in any case
+    obj.hide_select = True
+    for collection in sea.users_collection:
+        collection.objects.link(obj)
+    s.waves_object = obj
+    return obj
 
 
 def foam_threshold(params: SeaParams) -> float:
@@ -122,32 +144,13 @@ def set_camera_inputs(obj, camera, pixel_angle):
 
 
 def set_hull_input(obj, hull):
-    """The dry hull (a closed mesh; None: none) inside which the sea's surface is removed. A hull
-    that floats on this sea is refused: the sea would read the hull that reads the sea."""
+    """The dry hull (a closed mesh; None: none) inside which the sea's surface is removed. It may
+    float on this sea: a float reads the sea's Waves object, not its surface."""
     mod = sea_modifier(obj)
     ident = node_groups.groups.socket_identifier(mod.node_group, "Hull")
-    if hull is not None and floats_on(hull, obj):
-        compat.set_modifier_input(mod, ident, None)
-        obj.update_tag()
-        raise ParameterError(
-            f"hull: {hull.name!r} floats on this sea, and the sea cannot read a hull that reads the sea "
-            "(a dependency cycle): use a hull that does not float on it"
-        )
     if compat.modifier_input(mod, ident) != hull:
         compat.set_modifier_input(mod, ident, hull)
         obj.update_tag()
-
-
-def floats_on(obj, sea) -> bool:
-    """Whether a SeaWater Float modifier of ``obj`` reads ``sea``."""
-    ident = node_groups.groups.socket_identifier
-    return any(
-        mod.type == "NODES"
-        and mod.node_group is not None
-        and mod.node_group.name == node_groups.floating.NAME
-        and compat.modifier_input(mod, ident(mod.node_group, "Sea")) == sea
-        for mod in getattr(obj, "modifiers", ())
-    )
 
 
 def linked_seas(obj):

@@ -67,14 +67,11 @@ def _is_camera(_self, obj):
     return isinstance(obj, bpy.types.Object) and obj.type == "CAMERA"
 
 
-def _is_hull(self, obj):
-    """A mesh that neither is a sea nor floats on this one: the sea reads its hull, so either
-    would be a dependency cycle."""
+def _is_hull(_self, obj):
+    """A mesh that is not a sea (a sea reads its hull's geometry; a float reads only the waves)."""
     from ..sea import sea_object
 
-    if not isinstance(obj, bpy.types.Object) or obj.type != "MESH" or sea_object.is_sea(obj):
-        return False
-    return not sea_object.floats_on(obj, self.id_data)
+    return isinstance(obj, bpy.types.Object) and obj.type == "MESH" and not sea_object.is_sea(obj)
 
 
 def _annotations(specs, update=None):
@@ -95,6 +92,8 @@ SEAWATER_PG_sea = type(
             "preview_of": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
             # A caustics floor: the sea whose waves focus the light on it.
             "caustics_of": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
+            # The sea's Waves object (sea_object.waves_object): its wave table, read by floats.
+            "waves_object": bpy.props.PointerProperty(type=bpy.types.Object, options={"HIDDEN"}),
             # A horizon sea's camera; empty: the scene's active camera (markers may switch it).
             "camera": bpy.props.PointerProperty(
                 name="Camera",
