@@ -30,6 +30,7 @@ from __future__ import annotations
 from . import expr, waves
 from .expr import equal, exp, greater
 from .groups import ensure_tree
+from .sea import TERMS, WAVE_COLUMNS
 
 NAME = "SeaWater Float"
 VERSION = 3  # 2: one Transform node (rotation, then translation) instead of two
@@ -43,7 +44,6 @@ INPUTS = (
     ("Damping", "FLOAT", 0.0, 0.0, 60.0),
 )
 OUTPUTS = (("Geometry", "GEOMETRY"), ("Heave", "FLOAT"), ("Pitch", "FLOAT"), ("Roll", "FLOAT"))
-WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 # The sea's own settings the float needs, stored on every row of the wave table (sea_object).
 SEA_COLUMNS = ("choppiness", "time_scale", "time_offset", "loop_period")
 SAMPLES = 8  # instants the damping averages
@@ -92,8 +92,7 @@ def _wave_sum(b, table, count, x, y, t, chop, names, depth):
         zin.inputs[name].default_value = 0.0
     i = S(b, zin.outputs["Iteration"])
     amp, kx, ky, omega, phase = (_column(b, table, c, i, depth + 1) for c in WAVE_COLUMNS)
-    terms = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
-    factors = dict(zip(terms, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop), strict=True))
+    factors = dict(zip(TERMS, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop), strict=True))
     for name in names:
         b.link(waves.accumulate(S(b, zin.outputs[name]), factors[name]).socket, zout.inputs[name])
     return {name: S(b, zout.outputs[name]) for name in names}
