@@ -30,6 +30,13 @@ def set_modifier_input(mod, identifier, value):
         mod[identifier] = value
 
 
+def modifier_input_ui(mod, identifier):
+    """(data, property) for ``layout.prop`` to draw the group input ``identifier`` of a modifier."""
+    if _RNA_INPUTS:
+        return getattr(mod.properties.inputs, identifier), "value"
+    return mod, f'["{identifier}"]'
+
+
 # EEVEE's engine id: 4.2-4.5 ship the rewrite as "BLENDER_EEVEE_NEXT"; 5.0 renamed it back.
 EEVEE_ENGINE = "BLENDER_EEVEE_NEXT" if VERSION < (5, 0, 0) else "BLENDER_EEVEE"
 

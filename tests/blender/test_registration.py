@@ -64,7 +64,10 @@ class Recorder:
         self.use_property_split = False
 
     def prop(self, data, name, **kw):
-        assert name in data.bl_rna.properties, f"{type(data).__name__} has no property {name!r}"
+        if name.startswith('["'):  # an ID property, such as a Geometry Nodes modifier's input
+            assert name[2:-2] in data, f"{type(data).__name__} has no ID property {name!r}"
+        else:
+            assert name in data.bl_rna.properties, f"{type(data).__name__} has no property {name!r}"
         self.log.append(("prop", name))
 
     def operator(self, idname, **kw):
@@ -109,6 +112,13 @@ def test_every_panel_draws_registered_properties(scene, panel):
     obj = sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=8, waves=2), material=mat)
     sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
     scene.collection.objects.link(sun)
+    if panel is panels.SEAWATER_PT_float:  # drawn for an object that floats on the sea
+        from seawater_addon.blender.sea import floating
+
+        boat = bpy.data.objects.new("boat", bpy.data.meshes.new("boat"))
+        scene.collection.objects.link(boat)
+        floating.add_float(boat, obj, length=4.0, beam=1.5, draft=0.2)
+        obj = boat
     ctx = Ctx(obj, scene)
     if hasattr(panel, "poll"):
         assert panel.poll(ctx)
@@ -116,6 +126,20 @@ def test_every_panel_draws_registered_properties(scene, panel):
     fake = type("P", (), {"layout": Recorder(log)})()
     panel.draw(fake, ctx)
     assert log, "the panel drew nothing"
+
+
+def test_float_panel_names_the_sea_and_lists_the_float_settings(scene):
+    from seawater_addon.blender.sea import floating
+
+    sea = sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=8, waves=2))
+    boat = bpy.data.objects.new("boat", bpy.data.meshes.new("boat"))
+    scene.collection.objects.link(boat)
+    assert not panels.SEAWATER_PT_float.poll(Ctx(boat, scene))
+    floating.add_float(boat, sea, length=4.0, beam=1.5, draft=0.2, damping=0.5)
+    log = []
+    panels.SEAWATER_PT_float.draw(type("P", (), {"layout": Recorder(log)})(), Ctx(boat, scene))
+    assert ("label", f"Floats on {sea.name}") in log
+    assert sum(kind == "prop" for kind, _ in log) == len(floating.SETTINGS)
 
 
 def test_sea_panel_lists_every_setting(scene):

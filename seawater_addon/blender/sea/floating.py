@@ -11,6 +11,7 @@ from .. import compat
 from . import sea_object
 
 MODIFIER = "SeaWater Float"
+SETTINGS = ("Length", "Beam", "Draft", "Damping")  # the float's inputs an artist sets (the panel's)
 
 
 def float_modifier(obj):

@@ -7,8 +7,10 @@ import bpy
 
 from ...core.params import SEA_SPECS, ParameterError
 from ...core.waves import band_warning
+from ...node_library import node_groups
+from .. import compat
 from ..look import shading
-from ..sea import camera_follow, sea_bake, sea_object, sun_link
+from ..sea import camera_follow, floating, sea_bake, sea_object, sun_link
 
 
 class _SeaWaterPanel:
@@ -75,6 +77,32 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
             stale = sea_bake.stale_reason(obj, context.scene)
             if stale is not None:
                 layout.label(text=f"{stale}: bake again or free it", icon="ERROR")
+
+
+class SEAWATER_PT_float(_SeaWaterPanel, bpy.types.Panel):
+    bl_label = "Float"
+    bl_parent_id = "SEAWATER_PT_main"
+
+    @classmethod
+    def poll(cls, context):
+        return floating.float_modifier(context.active_object) is not None
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        mod = floating.float_modifier(context.active_object)
+        try:
+            idents = {n: node_groups.groups.socket_identifier(mod.node_group, n) for n in floating.SETTINGS}
+        except KeyError as e:  # a float group from another version (an appended object): shown, not raised
+            layout.label(text=f"This float's node group is not this version's ({e}): Float on Sea again", icon="ERROR")
+            return
+        sea = floating.sea_of(context.active_object)
+        if sea is None:
+            layout.label(text="It floats on no sea: select it, then a sea, and Float on Sea", icon="ERROR")
+        else:
+            layout.label(text=f"Floats on {sea.name}", icon="MOD_OCEAN")
+        for name, ident in idents.items():
+            layout.prop(*compat.modifier_input_ui(mod, ident), text=name)
 
 
 def _automatic_notes(obj):
@@ -180,6 +208,7 @@ class SEAWATER_PT_render(_SeaWaterPanel, bpy.types.Panel):
 classes = (
     SEAWATER_PT_main,
     SEAWATER_PT_sea,
+    SEAWATER_PT_float,
     SEAWATER_PT_normal_map,
     SEAWATER_PT_shading,
     SEAWATER_PT_lighting,
