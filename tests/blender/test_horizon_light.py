@@ -12,7 +12,7 @@ import pytest
 from mathutils import Euler
 
 from seawater_addon.blender import compat
-from seawater_addon.blender.batch import renderer, scene_build, session
+from seawater_addon.blender.batch import renderer, scene_build
 from seawater_addon.blender.look import images
 from seawater_addon.blender.sea import camera_follow, sea_object
 from seawater_addon.core.params import SeaParams
@@ -116,8 +116,16 @@ def _far_change(scene, tmp_path, tag):
 
 @pytest.mark.render
 def test_the_far_sea_does_not_shimmer_while_the_camera_moves(tmp_path):
+    before = bpy.context.scene
     scene = scene_build.build_scene(parse_scene(SHIMMER_SCENE, "shimmer.toml"))
-    session.make_current(scene)
+    try:
+        _shimmer(scene, tmp_path)
+    finally:
+        bpy.data.scenes.remove(scene)  # a still renders without the scene being current
+    assert bpy.context.scene == before
+
+
+def _shimmer(scene, tmp_path):
     mean, p95 = _far_change(scene, tmp_path, "sea")
     # Measured 3e-6 mean, 0 at the 95th percentile: the far sea's waves are in its roughness.
     assert mean < 0.002 and p95 < 0.01, (mean, p95)
