@@ -7,6 +7,7 @@ from pathlib import Path
 import bpy
 import numpy as np
 import pytest
+from motion import evaluated_vertices, pitch_roll, rigid_motion
 
 from seawater_addon import api
 from seawater_addon.blender.batch import scene_build
@@ -26,21 +27,6 @@ def boat_scene():
     bpy.data.scenes.remove(scene)
 
 
-def _vertices(obj, depsgraph):
-    me = obj.evaluated_get(depsgraph).data
-    co = np.empty(len(me.vertices) * 3, np.float32)
-    me.vertices.foreach_get("co", co)
-    return co.reshape(-1, 3).astype(np.float64)
-
-
-def _rigid(before, after):
-    """Rotation R and translation t with after = R before + t (Kabsch)."""
-    c0, c1 = before.mean(0), after.mean(0)
-    u, _, vt = np.linalg.svd((before - c0).T @ (after - c1))
-    r = (u @ vt).T
-    return r, c1 - r @ c0
-
-
 def test_the_boat_rides_the_waves_as_height_at_says(boat_scene):
     spec, scene = boat_scene
     b = spec.boat
@@ -50,7 +36,7 @@ def test_the_boat_rides_the_waves_as_height_at_says(boat_scene):
     mod = floating.float_modifier(boat)
     mod.show_viewport = False
     scene.frame_set(1)
-    rest = _vertices(boat, dg)  # the shell before the float moves it
+    rest = evaluated_vertices(boat, dg)  # the shell before the float moves it
     mod.show_viewport = True
     fps = scene.render.fps / scene.render.fps_base
     step = 3.0 * b["damping"] / 8.0 * fps  # the float's past instants, frames apart
@@ -66,17 +52,16 @@ def test_the_boat_rides_the_waves_as_height_at_says(boat_scene):
     poses = []
     for frame in FRAMES:
         scene.frame_set(frame)
-        r, t = _rigid(rest, _vertices(boat, dg))
+        r, t = rigid_motion(rest, evaluated_vertices(boat, dg))
         h = [
             float(np.dot(w, [api.height_at(sea, x, y, frame - k * step, scene) for k in range(8)]) / w.sum())
             for x, y in points
         ]
         heave = np.mean(h) - 0.0  # the builder puts the origin at the waterline: draft 0
         pitch, roll = math.atan2(h[0] - h[1], b["length"]), math.atan2(h[2] - h[3], b["beam"])
-        # R = Ry(roll) Rx(pitch) in the object's frame (turned by the heading about Z)
+        got_pitch, got_roll = pitch_roll(r)  # in the object's frame (turned by the heading about Z)
         assert abs(t[2] - heave) < 1e-3, (frame, t[2], heave)
-        assert abs(math.degrees(math.atan2(-r[1, 2], r[1, 1]) - pitch)) < 0.5, frame
-        assert abs(math.degrees(math.atan2(-r[2, 0], r[0, 0]) - roll)) < 0.5, frame
+        assert abs(math.degrees(got_pitch - pitch)) < 0.5 and abs(math.degrees(got_roll - roll)) < 0.5, frame
         poses.append((t[2], math.degrees(pitch), math.degrees(roll)))
     heaves, pitches, _ = np.array(poses).T
     assert np.ptp(heaves) > 0.3 and np.ptp(pitches) > 3.0, poses  # it rides a 1.5 m sea
@@ -107,7 +92,7 @@ def test_no_water_in_the_cockpit(boat_scene):
         co = np.empty(len(me.vertices) * 3, np.float32)
         me.vertices.foreach_get("co", co)
         co = co.reshape(-1, 3) @ np.array(sea.matrix_world)[:3, :3].T + np.array(sea.matrix_world)[:3, 3]
-        r, t = _rigid(rest, _vertices(hull, dg))  # the float's motion, in the hull's object space
+        r, t = rigid_motion(rest, evaluated_vertices(hull, dg))  # the float's motion, in the hull's object space
         m = np.array(hull.matrix_world)
         local = ((co - m[:3, 3]) @ m[:3, :3] - t) @ r  # world -> object space -> before the float
         starts = np.empty(len(me.polygons), np.int32)

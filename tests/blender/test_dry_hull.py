@@ -4,6 +4,7 @@ both engines render, so no water shows inside a boat."""
 import bmesh
 import bpy
 import numpy as np
+from motion import evaluated_vertices, rigid_motion
 
 from seawater_addon.blender.batch import renderer
 from seawater_addon.blender.look import images
@@ -75,21 +76,13 @@ def test_a_hull_that_floats_on_its_own_sea_stays_dry(scene):
     for frame in (5, 40):
         scene.frame_set(frame)
         co, quads = surface(sea)
-        moved = np.array([v.co[:] for v in hull.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices])
+        moved = evaluated_vertices(hull)
         assert np.abs(moved - rest).max() > 0.05  # it floats
-        r, t = _rigid(rest, moved)
+        r, t = rigid_motion(rest, moved)
         local = (co - t) @ r  # the sea's vertices in the hull's rest frame
         inside = np.all(np.abs(local[quads]) < HALF, axis=-1).all(axis=1)
         assert not inside.any(), f"frame {frame}: {inside.sum()} faces inside the floating hull"
         assert len(quads) < 96 * 96 - 40  # the cut removed the faces under the hull (a 96 x 96 grid)
-
-
-def _rigid(before, after):
-    """Rotation R and translation t with after = R before + t (Kabsch)."""
-    c0, c1 = before.mean(0), after.mean(0)
-    u, _, vt = np.linalg.svd((before - c0).T @ (after - c1))
-    r = (u @ vt).T
-    return r, c1 - r @ c0
 
 
 def test_no_water_shows_inside_an_open_box(scene, tmp_path):

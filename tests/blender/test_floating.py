@@ -7,6 +7,7 @@ import bpy
 import numpy as np
 import pytest
 from check_scripts import run_check
+from motion import evaluated_vertices, pitch_roll, rigid_motion
 
 from seawater_addon import api
 from seawater_addon.blender.batch import session
@@ -30,14 +31,6 @@ def box(scene, location):
     return obj
 
 
-def rigid_motion(before, after):
-    """Rotation R and translation t with after = R before + t (Kabsch, least squares)."""
-    c0, c1 = before.mean(0), after.mean(0)
-    u, _, vt = np.linalg.svd((before - c0).T @ (after - c1))
-    r = (u @ vt).T
-    return r, c1 - r @ c0
-
-
 def test_a_hull_heaves_pitches_and_rolls_with_height_at(scene, reliability):
     # a fine grid (15 cm) over waves of 8 m and more: the mesh the rays hit is the analytic surface
     sea = sea_object.create_sea(
@@ -57,11 +50,7 @@ def test_a_hull_heaves_pitches_and_rolls_with_height_at(scene, reliability):
     seen = []
     for frame in (1, 20, 40, 75):
         scene.frame_set(frame)
-        ev = hull.evaluated_get(bpy.context.evaluated_depsgraph_get())
-        me = ev.to_mesh()
-        moved = np.array([v.co[:] for v in me.vertices])
-        ev.to_mesh_clear()
-        r, t = rigid_motion(rest, moved)
+        r, t = rigid_motion(rest, evaluated_vertices(hull))
         h = {
             k: float(api.height_at(sea, x0 + dx, y0 + dy, frame))
             for k, (dx, dy) in {
@@ -73,10 +62,7 @@ def test_a_hull_heaves_pitches_and_rolls_with_height_at(scene, reliability):
         }
         heave = sum(h.values()) / 4 - draft
         pitch, roll = math.atan2(h["bow"] - h["stern"], LENGTH), math.atan2(h["port"] - h["stb"], BEAM)
-        # Euler XYZ (pitch about X, then roll about Y): R = Ry(roll) Rx(pitch), whose row 1 is
-        # (0, cos pitch, -sin pitch) and column 0 (cos roll, 0, -sin roll)
-        got_pitch = math.atan2(-r[1, 2], r[1, 1])
-        got_roll = math.atan2(-r[2, 0], r[0, 0])
+        got_pitch, got_roll = pitch_roll(r)  # Euler XYZ: pitch about X, then roll about Y
         # The float evaluates the same height field as height_at (in float32): 1e-4 m, and the
         # angles that 1e-4 m over the hull's length and beam allow.
         assert abs(t[2] - heave) < 1e-4, (frame, t[2], heave)
@@ -114,10 +100,7 @@ def _ride_horizon(scene):
     got, want = [], []
     for frame in (1, 20, 40, 75):
         scene.frame_set(frame)
-        ev = hull.evaluated_get(bpy.context.evaluated_depsgraph_get())
-        me = ev.to_mesh()
-        got.append(rigid_motion(rest, np.array([v.co[:] for v in me.vertices]))[1][2])
-        ev.to_mesh_clear()
+        got.append(rigid_motion(rest, evaluated_vertices(hull))[1][2])
         hull_points = [(0, LENGTH / 2), (0, -LENGTH / 2), (-BEAM / 2, 0), (BEAM / 2, 0)]
         want.append(np.mean([api.height_at(sea, x0 + dx, y0 + dy, frame) for dx, dy in hull_points]) - 0.2)
     assert np.ptp(want) > 0.3 and np.max(np.abs(np.subtract(got, want))) < 1e-4, (got, want)
@@ -130,10 +113,7 @@ def test_a_saved_file_floats_the_hull_without_the_addon(scene, tmp_path):
     hull = box(scene, (1.0, 2.0, 0.0))
     floating.add_float(hull, sea)
     scene.frame_set(30)
-    ev = hull.evaluated_get(bpy.context.evaluated_depsgraph_get())
-    me = ev.to_mesh()
-    here = np.array([v.co[:] for v in me.vertices])
-    ev.to_mesh_clear()
+    here = evaluated_vertices(hull)
     assert np.abs(here - np.array([v.co[:] for v in hull.data.vertices])).max() > 0.05  # it moved
     blend = tmp_path / "float.blend"
     session.save_blend(scene, blend)
@@ -149,14 +129,6 @@ def test_float_on_sea_needs_a_sea_and_something_to_float(scene):
     assert not bpy.ops.seawater.add_float.poll()
     with pytest.raises(ParameterError, match="sea: expected a sea object"):
         floating.add_float(hull, hull)
-
-
-def _evaluated(obj):
-    ev = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
-    me = ev.to_mesh()
-    out = np.array([v.co[:] for v in me.vertices])
-    ev.to_mesh_clear()
-    return out
 
 
 def test_damping_low_passes_the_motion_over_past_instants(scene):
@@ -182,7 +154,7 @@ def test_damping_low_passes_the_motion_over_past_instants(scene):
     damped, undamped = [], []
     for frame in range(30, 130, 10):
         scene.frame_set(frame)
-        got = rigid_motion(rest, _evaluated(hull))[1][2]
+        got = rigid_motion(rest, evaluated_vertices(hull))[1][2]
         past = [
             np.mean([api.height_at(sea, x0 + dx, y0 + dy, frame - k * step) for dx, dy in hull_points])
             for k in range(8)
@@ -190,7 +162,7 @@ def test_damping_low_passes_the_motion_over_past_instants(scene):
         want = float(np.dot(w, past) / w.sum()) - draft
         assert abs(got - want) < 1e-4, (frame, got, want)
         damped.append(got)
-        undamped.append(rigid_motion(rest, _evaluated(still))[1][2])
+        undamped.append(rigid_motion(rest, evaluated_vertices(still))[1][2])
     # a low-pass: the damped hull heaves less than the one that rides the surface as it is
     assert np.std(damped) < 0.8 * np.std(undamped), (np.std(damped), np.std(undamped))
 

@@ -41,7 +41,7 @@ def update_sea(obj, scene=None) -> bool:
         if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
             shading.derive_material(material, params, scene)
             sea_object.set_map_band(obj, material)
-        sea_object.set_hull_input(obj, s.hull)  # last: a refused hull leaves the rest derived
+        sea_object.set_hull_input(obj, s.hull)
         s.error = ""
         if s.playback == "NUMPY":
             fast_playback.update(obj, scene)

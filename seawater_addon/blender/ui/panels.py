@@ -93,10 +93,10 @@ class SEAWATER_PT_float(_SeaWaterPanel, bpy.types.Panel):
         mod = floating.float_modifier(context.active_object)
         try:
             idents = {n: node_groups.groups.socket_identifier(mod.node_group, n) for n in floating.SETTINGS}
+            sea = floating.sea_of(context.active_object)
         except KeyError as e:  # a float group from another version (an appended object): shown, not raised
             layout.label(text=f"This float's node group is not this version's ({e}): Float on Sea again", icon="ERROR")
             return
-        sea = floating.sea_of(context.active_object)
         if sea is None:
             layout.label(text="It floats on no sea: select it, then a sea, and Float on Sea", icon="ERROR")
         else:
