@@ -177,12 +177,11 @@ def markdown(rows):
     out += [
         "",
         f"Targets (#14): at most 400k vertices ({vertices}) and 33 ms a frame on 2 cores ({verdict}). The levels "
-        "themselves (grids, realise, lattice positions, UVs, the detail share) are the one-wave time; each wave "
-        "adds a cosine, a sine, its fade and three multiply-adds over every vertex. A wave faded out of every "
-        "level (shorter than 2 level-0 spacings) is skipped, which is why the 300 m camera pays for fewer waves. "
-        "What would meet the target from 2 m: summing each level's waves on its own, over only the waves it "
-        "carries (from 2 m, levels 2-8 carry 13, 11, 9, 6, 3, 1 and 0 of the default 16), which halves the "
-        "wave work; see docs/architecture.md.",
+        "themselves (grids, lattice and morph positions, UVs, the detail share, the stores, the realise) are the "
+        "one-wave time. Each level sums only the waves it carries: it skips those it fades out everywhere, sums "
+        "those it carries whole without their fade, and fades the rest per vertex (from 2 m, 44, 32 and 68 of the "
+        "144 wave-level pairs), so a wave more costs a cosine, a sine and a few multiply-adds over part of the "
+        "vertices. What is left over the target is the levels' own cost; see docs/architecture.md.",
     ]
     return "\n".join(out) + "\n"
 

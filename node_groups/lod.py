@@ -126,10 +126,25 @@ def wave_fade(wavelength, band):
     return smoothstep(lo, hi, wavelength)
 
 
-def carried(wavelength, s0):
-    """1 where a wave is in the geometry somewhere (longer than FADE_LO spacings of level 0, the
-    finest), else 0: a single value per wave, so the sea skips a wave faded out everywhere."""
-    return greater(wavelength, FADE_LO * s0)
+def level_spacings(s0, spacing, n):
+    """The least and the greatest local spacing on the level of this spacing: its inner edge is
+    at least (n - 1)/2 cells from the camera (the camera is within a cell of the previous level's
+    centre), its outer edge at most n + 1 (within two of its own). Single values per level."""
+    return maximum(s0, (n - 1.0) / n * spacing), 2.0 * (n + 1.0) / n * spacing
+
+
+def carried(wavelength, spacing):
+    """1 where a wave is in geometry of this local spacing or coarser somewhere (longer than
+    FADE_LO of the least), else 0: a single value per wave and level, so a level skips the waves
+    it fades out everywhere."""
+    return greater(wavelength, FADE_LO * spacing)
+
+
+def whole(wavelength, spacing):
+    """1 where geometry of at most this local spacing carries a wave at full strength (FADE_HI
+    spacings or more per wavelength, where wave_fade is exactly 1), else 0: a level sums such a
+    wave without its fade."""
+    return 1.0 - greater(FADE_HI * spacing, wavelength)
 
 
 def slope_variance(amp, kx, ky):

@@ -15,7 +15,7 @@ from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 9  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 10  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
@@ -25,6 +25,8 @@ VERSION = 9  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 8: the wave fade is one Map Range node, the lost slope the whole less what is kept, and a wave
 #    faded out of the whole horizon sea is skipped
 # 9: Hull: the surface inside a closed mesh is removed (a dry hull)
+# 10: each horizon level is displaced on its own, summing only the waves it carries, and the
+#     waves it carries whole without their fade
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -77,19 +79,62 @@ def _build(tree):
     def inp(name):
         return S(b, gin.outputs[name])
 
-    grid = b.node("GeometryNodeMeshGrid", depth=1)
+    horizon = greater(inp("Extent"), 0.5)
+    cam = _camera(b, gin)
+    clock = b.node("GeometryNodeInputSceneTime", depth=1)
+    seconds = S(b, clock.outputs["Seconds"])
+    t = waves.wrap_time(seconds * inp("Time Scale") + inp("Time Offset"), inp("Loop Period"))
+
+    # A repeat zone over the pieces of the sea: a patch is one piece, a horizon sea one per level
+    # (node_groups.lod). Each piece is displaced on its own, so a level sums only the waves it
+    # carries and knows which it carries whole (single values per level), and one realise joins
+    # them all (joining meshes piece after piece cost ~4x the vertices).
+    zin = b.node("GeometryNodeRepeatInput", depth=10)
+    zout = b.node("GeometryNodeRepeatOutput", depth=170)
+    zin.pair_with_output(zout)
+    zout.repeat_items.clear()
+    zout.repeat_items.new("GEOMETRY", "Pieces")
+    b.link((1.0 + horizon * (cam["levels"] - 1.0)).socket, zin.inputs["Iterations"])
+    level = S(b, zin.outputs["Iteration"])
+    grid = b.node("GeometryNodeMeshGrid", depth=11)
     for axis in ("X", "Y"):
         b.link(gin.outputs["Size"], grid.inputs[f"Size {axis}"])
         b.link(gin.outputs["Resolution"], grid.inputs[f"Vertices {axis}"])
-    horizon = greater(inp("Extent"), 0.5)
-    cam = _camera(b, gin)
-    flat = _pick(b, "GEOMETRY", horizon, grid.outputs["Mesh"], _horizon_levels(b, inp, cam), depth=60)
+    spacing = lod.level_spacing(cam["s0"], level)
+    flat = _pick(b, "GEOMETRY", horizon, grid.outputs["Mesh"], _level_mesh(b, cam, level, spacing), depth=60)
+    piece = _displaced(b, gin, inp, cam, horizon, t, flat, spacing)
+    instance = b.node("GeometryNodeGeometryToInstance", depth=160)
+    b.link(piece, instance.inputs["Geometry"])
+    join = b.node("GeometryNodeJoinGeometry", depth=165)
+    b.link(instance.outputs["Instances"], join.inputs["Geometry"])
+    b.link(zin.outputs["Pieces"], join.inputs["Geometry"])
+    b.link(join.outputs["Geometry"], zout.inputs["Pieces"])
+    real = b.node("GeometryNodeRealizeInstances", depth=171)
+    b.link(zout.outputs["Pieces"], real.inputs["Geometry"])
 
-    pos = b.node("GeometryNodeInputPosition", depth=1)
-    sep = b.node("ShaderNodeSeparateXYZ", depth=2)
+    smooth = b.node("GeometryNodeSetShadeSmooth", depth=181)
+    b.link(_dry_hull(b, gin, real.outputs["Geometry"]), smooth.inputs["Geometry"])
+    material = b.node("GeometryNodeSetMaterial", depth=182)
+    b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
+    b.link(gin.outputs["Material"], material.inputs["Material"])
+    # A bake stores the finished sea per frame (seawater.bake_sea); unbaked it passes through.
+    bake = b.node("GeometryNodeBake", depth=183)
+    bake.bake_items.new("GEOMETRY", "Geometry")
+    b.link(material.outputs["Geometry"], bake.inputs["Geometry"])
+    gout = b.node("NodeGroupOutput", depth=184)
+    b.link(bake.outputs["Geometry"], gout.inputs["Geometry"])
+    return tree
+
+
+def _displaced(b, gin, inp, cam, horizon, t, flat, spacing):
+    """One piece of the sea (a patch, or a horizon level of this spacing) with its UVs and detail
+    share, displaced by the waves. Returns the geometry socket."""
+    S = expr.Sock
+    pos = b.node("GeometryNodeInputPosition", depth=61)
+    sep = b.node("ShaderNodeSeparateXYZ", depth=62)
     b.link(pos.outputs["Position"], sep.inputs["Vector"])
     x, y = S(b, sep.outputs["X"]), S(b, sep.outputs["Y"])
-    dxr, dyr = x - cam["x"], y - cam["y"]
+    dx, dy = x - cam["x"], y - cam["y"]
 
     # UV = rest position / size + 1/2, the grid's own UVs: read from the point positions it
     # costs a gather per corner, a third of evaluating the grid's "UV Map" field there. A horizon
@@ -107,7 +152,7 @@ def _build(tree):
     b.link(flat, uv.inputs["Geometry"])
     b.link(uv_vec.outputs["Vector"], uv.inputs["Value"])
     # The share of the detail map's slopes in waves under 4 pixels wide (lod.map_lost), on any sea.
-    footprint = expr.sqrt(dxr * dxr + dyr * dyr + cam["z"] * cam["z"]) * inp("Pixel Angle")
+    footprint = expr.sqrt(dx * dx + dy * dy + cam["z"] * cam["z"]) * inp("Pixel Angle")
     lost_map = lod.map_lost(footprint, inp("Map Shortest"), inp("Map Longest")).socket
     detail = b.node("GeometryNodeStoreNamedAttribute", depth=67, data_type="FLOAT", domain="POINT")
     detail.inputs["Name"].default_value = ATTR_DETAIL_LOST
@@ -115,24 +160,20 @@ def _build(tree):
     b.link(lost_map, detail.inputs["Value"])
     rest = detail.outputs["Geometry"]
 
-    clock = b.node("GeometryNodeInputSceneTime", depth=1)
-    seconds = S(b, clock.outputs["Seconds"])
-    t = waves.wrap_time(seconds * inp("Time Scale") + inp("Time Offset"), inp("Loop Period"))
-
-    count = b.node("GeometryNodeAttributeDomainSize", depth=1, component="MESH")
+    count = b.node("GeometryNodeAttributeDomainSize", depth=61, component="MESH")
     b.link(gin.outputs["Wave Table"], count.inputs["Geometry"])
     waves_count = count.outputs["Point Count"]
     chop = inp("Choppiness")
     threshold, softness = inp("Foam Threshold"), inp("Foam Softness")
     # Where the horizon sea's geometry is coarse, short waves fade out (lod.wave_fade); a patch
     # carries every wave everywhere. The earth's curve drops the far sea below the horizon.
-    dx, dy = dxr, dyr
-    spacing = lod.local_spacing(lod.chebyshev(dx, dy), cam["s0"], cam["n"])
+    local = lod.local_spacing(lod.chebyshev(dx, dy), cam["s0"], cam["n"])
     drop = lod.curvature_drop(dx * dx + dy * dy)
     # The fade band is a per-vertex field made here, outside the wave sums, so that it is
     # evaluated once and not once per wave.
     drop = _pick(b, "FLOAT", horizon, 0.0, drop, depth=70)
-    lod_in = {"horizon": horizon, "band": lod.fade_band(spacing), "s0": cam["s0"], "drop": drop}
+    least, greatest = lod.level_spacings(cam["s0"], spacing, cam["n"])
+    lod_in = {"horizon": horizon, "band": lod.fade_band(local), "least": least, "greatest": greatest, "drop": drop}
 
     # The choppy sea sums six terms per wave; the paper's pure height field (choppiness 0)
     # needs only H, and its Jacobian is 1 everywhere. A Switch on a single value evaluates
@@ -156,23 +197,7 @@ def _build(tree):
     foam = waves.foam_amount(one, threshold, softness)
     flat_normal = waves.surface_normal(pure_sum["Gx"], pure_sum["Gy"], 0.0, 0.0, 0.0)
     pure = _displace(b, rest, (None, None, pure_sum["H"]), one, foam, pure_sum["Lost"], lod_in, flat_normal, depth=140)
-    switch = b.node("GeometryNodeSwitch", depth=150, input_type="GEOMETRY")
-    b.link(greater(chop, 0.0).socket, switch.inputs["Switch"])
-    b.link(pure, switch.inputs["False"])
-    b.link(choppy, switch.inputs["True"])
-
-    smooth = b.node("GeometryNodeSetShadeSmooth", depth=151)
-    b.link(_dry_hull(b, gin, switch.outputs["Output"]), smooth.inputs["Geometry"])
-    material = b.node("GeometryNodeSetMaterial", depth=152)
-    b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
-    b.link(gin.outputs["Material"], material.inputs["Material"])
-    # A bake stores the finished sea per frame (seawater.bake_sea); unbaked it passes through.
-    bake = b.node("GeometryNodeBake", depth=153)
-    bake.bake_items.new("GEOMETRY", "Geometry")
-    b.link(material.outputs["Geometry"], bake.inputs["Geometry"])
-    gout = b.node("NodeGroupOutput", depth=154)
-    b.link(bake.outputs["Geometry"], gout.inputs["Geometry"])
-    return tree
+    return _pick(b, "GEOMETRY", greater(chop, 0.0), pure, choppy, depth=150)
 
 
 def _dry_hull(b, gin, geometry):
@@ -240,28 +265,19 @@ def _camera(b, gin):
     return {"x": cx, "y": cy, "z": cz, "n": n, "s0": s0, "levels": lod.level_count(height, s0, n)}
 
 
-def _horizon_levels(b, inp, cam):
-    """The flat horizon sea: the levels of node_groups.lod. Returns the geometry socket.
+def _level_mesh(b, cam, level, s):
+    """One flat level of the horizon sea (node_groups.lod), of spacing s: its strips (lod.strips)
+    as grids of unit cells moved to their lattice offsets and joined, then placed on the world
+    lattice and morphed towards the next level. Returns the geometry socket.
 
-    A repeat zone over the levels makes each level's strips (lod.strips) as grids of unit cells,
-    moved to their lattice offsets and lifted to their level number in z, and instances them;
-    one realise joins them all (joining meshes level after level cost ~4x the vertices). So a
-    vertex carries its lattice offsets and level in its position, and every position below is
-    an exact lattice index times a spacing: levels and collapsed vertices that meet compute the
-    very same float."""
+    The grids' vertices sit on whole lattice offsets (a grid of size n - 1 with n vertices has
+    unit cells, its translation is whole), so every position is an exact lattice index times the
+    spacing: levels and collapsed vertices that meet compute the very same float."""
     S = expr.Sock
-    n, s0, levels = cam["n"], cam["s0"], cam["levels"]
-    zin = b.node("GeometryNodeRepeatInput", depth=20)
-    zout = b.node("GeometryNodeRepeatOutput", depth=34)
-    zin.pair_with_output(zout)
-    zout.repeat_items.clear()
-    zout.repeat_items.new("GEOMETRY", "Levels")
-    b.link(levels.socket, zin.inputs["Iterations"])
-    level = S(b, zin.outputs["Iteration"])
-    s = lod.level_spacing(s0, level)
+    n, levels = cam["n"], cam["levels"]
     first = greater(0.5, level)
     ox, oy = lod.hole_offset(cam["x"], s), lod.hole_offset(cam["y"], s)
-    pieces = b.node("GeometryNodeGeometryToInstance", depth=31)
+    pieces = b.node("GeometryNodeJoinGeometry", depth=31)
     for x0, y0, nx, ny in lod.strips(n, first, ox, oy):
         grid = b.node("GeometryNodeMeshGrid", depth=28)
         for axis, count in (("X", nx), ("Y", ny)):
@@ -270,32 +286,23 @@ def _horizon_levels(b, inp, cam):
         at = b.node("ShaderNodeCombineXYZ", depth=29)
         b.link((x0 + 0.5 * (nx - 1.0)).socket, at.inputs["X"])
         b.link((y0 + 0.5 * (ny - 1.0)).socket, at.inputs["Y"])
-        b.link(level.socket, at.inputs["Z"])
         move = b.node("GeometryNodeTransform", depth=30)
         b.link(grid.outputs["Mesh"], move.inputs["Geometry"])
         b.link(at.outputs["Vector"], move.inputs["Translation"])
         b.link(move.outputs["Geometry"], pieces.inputs["Geometry"])
-    join = b.node("GeometryNodeJoinGeometry", depth=32)
-    b.link(pieces.outputs["Instances"], join.inputs["Geometry"])
-    b.link(zin.outputs["Levels"], join.inputs["Geometry"])
-    b.link(join.outputs["Geometry"], zout.inputs["Levels"])
-    real = b.node("GeometryNodeRealizeInstances", depth=35)
-    b.link(zout.outputs["Levels"], real.inputs["Geometry"])
 
     pos = b.node("GeometryNodeInputPosition", depth=35)
     sep = b.node("ShaderNodeSeparateXYZ", depth=36)
     b.link(pos.outputs["Position"], sep.inputs["Vector"])
-    gx, gy, gl = (expr.floor(S(b, sep.outputs[a]) + 0.5) for a in "XYZ")
-    s = lod.level_spacing(s0, gl)
-    ix = lod.center_index(cam["x"], s) + gx
-    iy = lod.center_index(cam["y"], s) + gy
+    ix = lod.center_index(cam["x"], s) + S(b, sep.outputs["X"])
+    iy = lod.center_index(cam["y"], s) + S(b, sep.outputs["Y"])
     to_cam = lod.chebyshev(ix * s - cam["x"], iy * s - cam["y"])
-    m = lod.morph(to_cam, s, n) * greater(levels - 1.0, gl)  # the last level has none to morph into
+    m = lod.morph(to_cam, s, n) * greater(levels - 1.0, level)  # the last level has none to morph into
     moved = b.node("ShaderNodeCombineXYZ", depth=40)
     b.link(((ix - lod.odd(ix) * m) * s).socket, moved.inputs["X"])
     b.link(((iy - lod.odd(iy) * m) * s).socket, moved.inputs["Y"])
     setpos = b.node("GeometryNodeSetPosition", depth=43)
-    b.link(real.outputs["Geometry"], setpos.inputs["Geometry"])
+    b.link(pieces.outputs["Geometry"], setpos.inputs["Geometry"])
     b.link(moved.outputs["Vector"], setpos.inputs["Position"])
     # Not welded: a morphed outer edge lies exactly on the next level's hole edge (the same floats),
     # strips of a level share their edge rows the same way, and every vertex gets the surface's
@@ -367,13 +374,18 @@ def _displace(b, geometry, offset, J, foam, lost, lod_in, normal, depth):
 
 def _wave_sum(b, gin, count, x, y, t, chop, names, lod_in, depth):
     """Sums of the named wave terms (of waves.wave_factors) over the wave table, and the slope the
-    horizon sea's fade left out ("Lost"): a repeat zone."""
+    horizon sea's fade left out ("Lost"): a repeat zone. On a horizon level a wave is summed in
+    one of three ways, picked by single values: skipped where the level fades it out everywhere,
+    without its fade where the level carries it whole everywhere (lod.whole: the fade is exactly
+    1 there), else faded per vertex. A patch carries every wave whole."""
     S = expr.Sock
     zin = b.node("GeometryNodeRepeatInput", depth=depth)
     zout = b.node("GeometryNodeRepeatOutput", depth=depth + 12)
     zin.pair_with_output(zout)
     zout.repeat_items.clear()
-    items = (*names, "Kept", "Whole")  # the mean-square slope the geometry keeps, of the whole
+    # The mean-square slope the geometry keeps, of the faded waves (a field) and of the whole ones
+    # (a single value), and of all the waves.
+    items = (*names, "Kept", "Carried", "Whole")
     for name in items:
         zout.repeat_items.new("FLOAT", name)
     b.link(count, zin.inputs["Iterations"])
@@ -389,22 +401,29 @@ def _wave_sum(b, gin, count, x, y, t, chop, names, lod_in, depth):
         b.link(zin.outputs["Iteration"], sample.inputs["Index"])
         column[name] = S(b, sample.outputs["Value"])
     amp, kx, ky, omega, phase = (column[c] for c in WAVE_COLUMNS)
-    # A patch takes the unfaded branch: nothing of the fade is evaluated for it.
     wavelength = waves.wavelength(kx, ky)
+    horizon = lod_in["horizon"]
+    whole = 1.0 - horizon * (1.0 - lod.whole(wavelength, lod_in["greatest"]))
+    skip = horizon * (1.0 - lod.carried(wavelength, lod_in["least"]))
     w = lod.wave_fade(wavelength, lod_in["band"])
-    fade = S(b, _pick(b, "FLOAT", lod_in["horizon"], 1.0, w, depth=depth + 4))
-    factors = dict(zip(TERMS, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop, fade), strict=True))
-    summed = {name: waves.accumulate(S(b, zin.outputs[name]), factors[name]) for name in names}
-    # A patch's fade is the single value 1: its sums of slope are single values, and equal.
-    summed["Kept"] = lod.kept_slope(S(b, zin.outputs["Kept"]), amp, kx, ky, fade)
-    # A wave the horizon sea fades out everywhere adds exactly 0: a Switch on that single value
-    # leaves the sums as they were, and none of the wave's per-vertex terms is evaluated.
-    skip = lod_in["horizon"] * (1.0 - lod.carried(wavelength, lod_in["s0"]))
-    for name, value in summed.items():
-        b.link(_pick(b, "FLOAT", skip, value, S(b, zin.outputs[name]), depth=depth + 8), zout.inputs[name])
-    b.link((S(b, zin.outputs["Whole"]) + lod.slope_variance(amp, kx, ky)).socket, zout.inputs["Whole"])
+    faded = dict(zip(TERMS, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop, w), strict=True))
+    plain = dict(zip(TERMS, waves.wave_factors(x, y, t, amp, kx, ky, omega, phase, chop), strict=True))
+    prev = {name: S(b, zin.outputs[name]) for name in items}
+
+    def pick(condition, if_false, if_true):
+        return S(b, _pick(b, "FLOAT", condition, if_false, if_true, depth=depth + 8))
+
+    for name in names:
+        summed = pick(whole, waves.accumulate(prev[name], faded[name]), waves.accumulate(prev[name], plain[name]))
+        b.link(_pick(b, "FLOAT", skip, summed, prev[name], depth=depth + 9), zout.inputs[name])
+    kept = pick(whole, lod.kept_slope(prev["Kept"], amp, kx, ky, w), prev["Kept"])
+    b.link(_pick(b, "FLOAT", skip, kept, prev["Kept"], depth=depth + 9), zout.inputs["Kept"])
+    variance = lod.slope_variance(amp, kx, ky)
+    b.link(pick(whole, prev["Carried"], prev["Carried"] + variance).socket, zout.inputs["Carried"])
+    b.link((prev["Whole"] + variance).socket, zout.inputs["Whole"])
     out = {name: S(b, zout.outputs[name]) for name in names}
-    out["Lost"] = S(b, zout.outputs["Whole"]) - S(b, zout.outputs["Kept"])
+    # A patch's sums of slope are single values, the same sums in the same order: Lost is 0.
+    out["Lost"] = S(b, zout.outputs["Whole"]) - S(b, zout.outputs["Carried"]) - S(b, zout.outputs["Kept"])
     return out
 
 

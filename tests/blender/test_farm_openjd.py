@@ -93,7 +93,9 @@ def test_a_task_killed_mid_frame_and_run_again_resumes(tmp_path, reliability):
         cmd, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
     )
     deadline = time.monotonic() + 300
-    while time.monotonic() < deadline and not (out.is_dir() and finished(out)):
+    # A frame is done once the manifest lists it (its PNG lands just before): a kill between the
+    # two leaves a frame that is rendered again, rightly, but this test counts on one skipped.
+    while time.monotonic() < deadline and not (out.is_dir() and manifest.read(out)):
         assert proc.poll() is None, f"the task ended with {proc.returncode} before its first frame"
         time.sleep(0.05)
     os.killpg(proc.pid, signal.SIGKILL)  # the worker dies: the runtime and Blender, no cleanup

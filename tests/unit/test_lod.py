@@ -126,3 +126,53 @@ def test_a_level_s_strips_tile_its_ring_once(ox, oy):
     first, *rest = L.strips(float(n), 1.0, ox, oy)
     assert first == (-n, -n, 2 * n + 1, 2 * n + 1)  # level 0 is one full grid
     assert all(nx == 0 for _, _, nx, _ in rest)
+
+
+def _level_vertices(cam, s0, n, level, last):
+    """A level's vertices as the sea builds them (strips about the hole, on the world lattice,
+    morphed unless it is the last level), in metres."""
+    s = s0 * 2.0**level
+    first = 1.0 if level == 0 else 0.0
+    ox, oy = (float(L.hole_offset(np.float64(c), s)) for c in cam)
+    g = np.concatenate(
+        [
+            np.stack(np.meshgrid(x0 + np.arange(nx), y0 + np.arange(ny)), -1).reshape(-1, 2)
+            for x0, y0, nx, ny in L.strips(float(n), first, ox, oy)
+            if nx > 0 and ny > 0
+        ]
+    )
+    idx = np.array([L.center_index(np.float64(c), s) for c in cam]) + g
+    to_cam = L.chebyshev(idx[:, 0] * s - cam[0], idx[:, 1] * s - cam[1])
+    m = 0.0 if last else L.morph(to_cam, s, float(n))
+    return (idx - L.odd(idx) * np.asarray(m)[..., None]) * s
+
+
+def test_a_level_s_spacing_bounds_hold_at_its_every_vertex():
+    """level_spacings bounds the local spacing over every vertex of a level, for cameras anywhere
+    (the bounds decide which waves a level skips or sums whole, so a loose low bound would fade
+    a skipped wave in), and each bound is met to within a cell somewhere."""
+    rng = np.random.default_rng(7)
+    n, s0 = 16, 0.5
+    for _ in range(40):
+        cam = rng.uniform(-1e4, 1e4, 2)
+        for level in range(5):
+            v = _level_vertices(cam, s0, n, level, last=level == 4)
+            local = L.local_spacing(L.chebyshev(v[:, 0] - cam[0], v[:, 1] - cam[1]), s0, float(n))
+            least, greatest = L.level_spacings(s0, s0 * 2.0**level, float(n))
+            assert least <= local.min() + 1e-9 and local.max() <= greatest + 1e-9
+            s = s0 * 2.0**level
+            assert local.min() - least <= 2.0 * s / n + 1e-9 and greatest - local.max() <= 4.0 * s / n + 1e-9
+
+
+def test_a_wave_a_level_skips_or_sums_whole_is_exactly_faded_out_or_in():
+    spacings = np.linspace(0.3, 3.0, 2001)
+    for wavelength in (0.5, 1.0, 2.0, 4.0, 7.9, 8.0, 12.0):
+        w = L.wave_fade(np.float64(wavelength), L.fade_band(spacings))
+        for least, greatest in ((0.3, 3.0), (1.0, 2.0), (0.5, 1.0)):
+            inside = (spacings >= least) & (spacings <= greatest)
+            if L.carried(np.float64(wavelength), least) == 0.0:
+                assert np.all(w[inside] == 0.0)
+            if L.whole(np.float64(wavelength), greatest) == 1.0:
+                assert np.all(w[inside] == 1.0)
+    assert L.whole(np.float64(8.0), 2.0) == 1.0 and L.whole(np.float64(7.99), 2.0) == 0.0  # 4 spacings
+    assert L.carried(np.float64(4.01), 2.0) == 1.0 and L.carried(np.float64(4.0), 2.0) == 0.0  # 2 spacings
