@@ -1,9 +1,10 @@
-"""EEVEE previews what Cycles checks: the default scene in both engines, measured.
+"""EEVEE previews what Cycles checks: sample scenes in both engines, measured.
 
 Metric: mean absolute difference of the 8-bit PNGs (display values 0..1), and the share of
 5x5-pixel blocks whose mean differs by more than 0.05 in any channel (blocks average out
 the engines' different sampling noise). Measured here at 160x90, EEVEE 4 / Cycles 32
-samples: mean 0.0074, blocks over 0.05: 0.0 %. The bounds below are about twice that.
+samples on the default scene: mean 0.0066-0.0074, blocks over 0.05: 0.0 %. The bounds
+(core/agreement.py) are about twice that.
 """
 
 from pathlib import Path
@@ -18,11 +19,15 @@ from seawater_addon.core.scene_file import load_scene
 pytestmark = pytest.mark.render
 
 
-def test_default_scene_eevee_matches_cycles(root, tmp_path):
+# The sample scenes inside the bound today (measured at 160x90, EEVEE 4 / Cycles 32 samples):
+# default 0.0066-0.0074 / 0 %, helicopter 0.0042 / 0 %. Outside it: boat 0.0149 / 3.0 %, deck
+# 0.0121 / 3.6 %, and the shallow, underwater and figure scenes (docs/light-model.md, #16).
+@pytest.mark.parametrize("name", ["default", "helicopter"])
+def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
     import bpy
 
     before = bpy.context.scene
-    spec = load_scene(root / "sample_scenes" / "default.toml")
+    spec = load_scene(root / "sample_scenes" / f"{name}.toml")
     scene = scene_build.build_scene(spec)
     px = {}
     try:
@@ -40,7 +45,7 @@ def test_default_scene_eevee_matches_cycles(root, tmp_path):
     print(f"EEVEE vs Cycles: {measured}")
     assert measured.within, measured
     # make figures writes the same measure beside each pair in its contact sheet.
-    row = {"name": "default", "description": "", "images": {"eevee": "EEVEE.png", "cycles": "CYCLES.png"}}
+    row = {"name": name, "description": "", "images": {"eevee": "EEVEE.png", "cycles": "CYCLES.png"}}
     row["agreement"] = figures.pair_agreement(Path(tmp_path), row)
     assert row["agreement"] == measured
     figures.write_contact_sheet(Path(tmp_path), [row], ("EEVEE", "CYCLES"))
