@@ -134,9 +134,9 @@ def level_spacings(s0, spacing, n):
 
 
 def carried(wavelength, spacing):
-    """1 where a wave is in geometry of this local spacing or coarser somewhere (longer than
-    FADE_LO of the least), else 0: a single value per wave and level, so a level skips the waves
-    it fades out everywhere."""
+    """1 where geometry of this local spacing carries some of a wave (longer than FADE_LO
+    spacings), else 0. Given a level's least spacing it is a single value per wave and level,
+    and 0 means the level fades the wave out everywhere: the level skips it."""
     return greater(wavelength, FADE_LO * spacing)
 
 
