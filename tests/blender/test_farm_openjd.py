@@ -1,6 +1,7 @@
 """The farm bundle (seawater_addon/farm/openjd) run by Open Job Description's reference runtime,
 ``openjd run``, as AWS Deadline Cloud runs the same template: 4 frames, 2 per task."""
 
+import contextlib
 import os
 import signal
 import subprocess
@@ -41,6 +42,23 @@ def job(scene, out, *extra):
 def run(cmd, cwd, **kw):
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=600, **kw)
+
+
+def descendants(pid):
+    """The processes below pid, from Linux's /proc."""
+    children = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            parent = int(stat.read_text().rsplit(")", 1)[1].split()[1])
+        except OSError:  # the process ended while it was read
+            continue
+        children.setdefault(parent, []).append(int(stat.parent.name))
+    found, todo = [], [pid]
+    while todo:
+        below = children.get(todo.pop(), [])
+        found += below
+        todo += below
+    return found
 
 
 def finished(out):
@@ -98,7 +116,14 @@ def test_a_task_killed_mid_frame_and_run_again_resumes(tmp_path, reliability):
     while time.monotonic() < deadline and not (out.is_dir() and manifest.read(out)):
         assert proc.poll() is None, f"the task ended with {proc.returncode} before its first frame"
         time.sleep(0.05)
-    os.killpg(proc.pid, signal.SIGKILL)  # the worker dies: the runtime and Blender, no cleanup
+    # The worker dies: the runtime and Blender, no cleanup. The runtime starts each action in a
+    # session of its own, so killing the runtime's group alone left Blender rendering frame 2 to
+    # the end (seen under load: the rerun then found both frames done).
+    below = descendants(proc.pid)
+    os.killpg(proc.pid, signal.SIGKILL)
+    for pid in below:
+        with contextlib.suppress(ProcessLookupError):  # it may have died with the group
+            os.kill(pid, signal.SIGKILL)
     proc.wait(timeout=30)
     assert finished(out) == ["kill_cycles_0001.png"]
     r = run(cmd, tmp_path)
