@@ -17,7 +17,7 @@ Each function is one formula of :mod:`node_groups.expr`: the Geometry Nodes sea 
 
 from __future__ import annotations
 
-from .expr import absolute, ceil, clamp, exp2, floor, greater, log2, maximum, muladd, smoothstep, sqrt
+from .expr import absolute, ceil, clamp, exp2, floor, greater, log2, maximum, minimum, muladd, smoothstep, sqrt
 
 EARTH_RADIUS = 6_371_000.0  # metres, the mean radius (IUGG)
 MIN_HEIGHT = 1.5  # metres: a camera nearer the water is treated as this high
@@ -89,6 +89,54 @@ def strips(n, first, ox, oy):
     left = (-n, oy - h, (n - h + ox + 1.0) * rest, across)
     right = (ox + h, oy - h, (n - h - ox + 1.0) * rest, across)
     return bottom, top, left, right
+
+
+def behind_margin(spacing, n, reach, forward_z):
+    """How far behind the camera's image plane a level keeps its sea, metres: two cells' diagonal
+    (a triangle that straddles the plane, and the morph moves a vertex by up to a cell), the
+    waves' ``reach`` (how far they can move a point), and the earth's curve, which lowers a far
+    point into the view of a camera looking down: at most (n + 1)^2 s^2 / R on a level whose
+    points are within (n + 1) s (Chebyshev) of the camera."""
+    curve = absolute(forward_z) * (n + 1.0) * (n + 1.0) * spacing * spacing / EARTH_RADIUS
+    return 2.0 * 1.4142135623730951 * spacing + reach + curve
+
+
+def behind_limit(forward, camera, spacing, margin):
+    """The image plane's half-plane on a level, in the level's lattice steps from its centre: a
+    sea point (i, j) at the water's rest height is in front of the plane less ``margin`` when
+    fx i + fy j >= this. ``forward`` is the camera's unit view direction, ``camera`` its position."""
+    fx, fy, fz = forward
+    cx, cy, cz = camera
+    ox = center_index(cx, spacing) * spacing - cx  # the level's centre from the camera, metres
+    oy = center_index(cy, spacing) * spacing - cy
+    return (fz * cz - margin - fx * ox - fy * oy) / spacing
+
+
+CULL_EPS = 1e-6  # a view direction this near a lattice axis counts as along it
+
+
+def visible_span(f, rest, a0, a1):
+    """The lattice indices i of a0..a1 with f i >= rest, as (first, count): one side of a
+    half-line, or all, or none (count 0). A direction along an axis (f ~ 0) keeps all or none."""
+    g = f + greater(CULL_EPS, absolute(f)) * CULL_EPS
+    q = clamp(rest / g, a0 - 1.0, a1 + 1.0)
+    up = greater(g, 0.0)
+    first = up * maximum(a0, ceil(q)) + (1.0 - up) * a0
+    last = up * a1 + (1.0 - up) * minimum(a1, floor(q))
+    return first, maximum(last - first + 1.0, 0.0)
+
+
+def clip_strip(strip, fx, fy, limit, cull):
+    """A strip (x0, y0, columns, rows) cut to the bounding box of its lattice points in front of
+    the image plane (fx i + fy j >= limit, behind_limit); as it was where ``cull`` is 0. The box
+    of a rectangle and a half-plane is the product of the two spans, each taken over the whole
+    of the other side: the kept vertices are the strip's own, so what stays is unchanged."""
+    x0, y0, nx, ny = strip
+    a1, b1 = x0 + nx - 1.0, y0 + ny - 1.0
+    xi, nxi = visible_span(fx, limit - maximum(fy * y0, fy * b1), x0, a1)
+    yj, nyj = visible_span(fy, limit - maximum(fx * x0, fx * a1), y0, b1)
+    keep = 1.0 - cull
+    return (cull * xi + keep * x0, cull * yj + keep * y0, cull * nxi + keep * nx, cull * nyj + keep * ny)
 
 
 def chebyshev(dx, dy):

@@ -15,7 +15,7 @@ from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 10  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 11  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
@@ -27,6 +27,8 @@ VERSION = 10  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 9: Hull: the surface inside a closed mesh is removed (a dry hull)
 # 10: each horizon level is displaced on its own, summing only the waves it carries, and the
 #     waves it carries whole without their fade
+# 11: Cull Behind: levels past the first keep only the bounding boxes of their strips in front of
+#     the camera's image plane
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -62,6 +64,7 @@ INPUTS = (
     ("Map Shortest", "FLOAT", 0.078125),  # the detail map's Nyquist wavelength, 2 tile / pixels
     ("Map Longest", "FLOAT", 1.0),  # its longest wave: the shortest the geometry holds
     ("Hull", "OBJECT", None),  # a closed mesh inside which the surface is removed (a dry hull)
+    ("Cull Behind", "BOOL", True),  # seas made before it are set to False on load (migrate)
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
 
@@ -80,7 +83,7 @@ def _build(tree):
         return S(b, gin.outputs[name])
 
     horizon = greater(inp("Extent"), 0.5)
-    cam = _camera(b, gin)
+    cam = _camera(b, gin, inp("Choppiness"))
     clock = b.node("GeometryNodeInputSceneTime", depth=1)
     seconds = S(b, clock.outputs["Seconds"])
     t = waves.wrap_time(seconds * inp("Time Scale") + inp("Time Offset"), inp("Loop Period"))
@@ -245,8 +248,9 @@ def _pick(b, kind, condition, if_false, if_true, depth):
     return switch.outputs["Output"]
 
 
-def _camera(b, gin):
-    """The followed camera in the sea's own space and the level layout it sets (lod)."""
+def _camera(b, gin, chop):
+    """The followed camera in the sea's own space, its view direction, the level layout it sets
+    (lod) and how far the waves can move a point (the sum of their amplitudes, choppy)."""
     S = expr.Sock
     active = b.node("GeometryNodeInputActiveCamera", depth=1)
     which = b.node("GeometryNodeSwitch", depth=2, input_type="OBJECT")
@@ -262,7 +266,29 @@ def _camera(b, gin):
     height = lod.camera_height(cz)
     n = lod.ring_cells(detail, angle)
     s0 = lod.finest_spacing(height, detail, angle, S(b, gin.outputs["Min Wavelength"]))
-    return {"x": cx, "y": cy, "z": cz, "n": n, "s0": s0, "levels": lod.level_count(height, s0, n)}
+    look = b.node("FunctionNodeTransformDirection", depth=4)
+    b.link(info.outputs["Transform"], look.inputs["Transform"])
+    look.inputs["Direction"].default_value = (0.0, 0.0, -1.0)  # a camera looks down its -Z
+    unit = b.node("ShaderNodeVectorMath", depth=5, operation="NORMALIZE")
+    b.link(look.outputs["Direction"], unit.inputs[0])
+    fwd = b.node("ShaderNodeSeparateXYZ", depth=6)
+    b.link(unit.outputs["Vector"], fwd.inputs["Vector"])
+    amp = b.node("GeometryNodeInputNamedAttribute", depth=4, data_type="FLOAT")
+    amp.inputs["Name"].default_value = "amplitude"
+    total = b.node("GeometryNodeAttributeStatistic", depth=5, data_type="FLOAT", domain="POINT")
+    b.link(gin.outputs["Wave Table"], total.inputs["Geometry"])
+    b.link(amp.outputs["Attribute"], total.inputs["Attribute"])
+    return {
+        "x": cx,
+        "y": cy,
+        "z": cz,
+        "n": n,
+        "s0": s0,
+        "levels": lod.level_count(height, s0, n),
+        "forward": tuple(S(b, fwd.outputs[a]) for a in "XYZ"),
+        "reach": S(b, total.outputs["Sum"]) * (1.0 + chop),
+        "cull": S(b, gin.outputs["Cull Behind"]),
+    }
 
 
 def _level_mesh(b, cam, level, s):
@@ -272,13 +298,22 @@ def _level_mesh(b, cam, level, s):
 
     The grids' vertices sit on whole lattice offsets (a grid of size n - 1 with n vertices has
     unit cells, its translation is whole), so every position is an exact lattice index times the
-    spacing: levels and collapsed vertices that meet compute the very same float."""
+    spacing: levels and collapsed vertices that meet compute the very same float.
+
+    With Cull Behind, a level past the first keeps only the box of each strip in front of the
+    camera's image plane (lod.clip_strip): no view ray meets what it drops, and the first level
+    stays whole for what glossy things near the camera reflect."""
     S = expr.Sock
     n, levels = cam["n"], cam["levels"]
     first = greater(0.5, level)
     ox, oy = lod.hole_offset(cam["x"], s), lod.hole_offset(cam["y"], s)
+    fx, fy, fz = cam["forward"]
+    margin = lod.behind_margin(s, n, cam["reach"], fz)
+    limit = lod.behind_limit(cam["forward"], (cam["x"], cam["y"], cam["z"]), s, margin)
+    cull = cam["cull"] * (1.0 - first)
     pieces = b.node("GeometryNodeJoinGeometry", depth=31)
-    for x0, y0, nx, ny in lod.strips(n, first, ox, oy):
+    for strip in lod.strips(n, first, ox, oy):
+        x0, y0, nx, ny = lod.clip_strip(strip, fx, fy, limit, cull)
         grid = b.node("GeometryNodeMeshGrid", depth=28)
         for axis, count in (("X", nx), ("Y", ny)):
             b.link(count.socket, grid.inputs[f"Vertices {axis}"])

@@ -104,6 +104,13 @@ SEA_SPECS = (
         doc="Horizon sea: target width of its triangles on screen, pixels (smaller: more vertices)",
     ),
     Spec(
+        "cull_behind",
+        bool,
+        True,
+        doc="Horizon sea: build no far sea behind the camera (about 40% fewer vertices); off, glossy "
+        "objects near the camera reflect the whole sea in Cycles",
+    ),
+    Spec(
         "size",
         float,
         200.0,

@@ -140,6 +140,7 @@ def preset(name: str, where: str = "") -> dict:
 LAYOUT = (
     "extent",
     "detail",
+    "cull_behind",
     "size",
     "resolution",
     "seed",

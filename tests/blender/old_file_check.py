@@ -36,5 +36,6 @@ out = {
     "groups": sorted(g.name for g in bpy.data.node_groups if g.name.startswith("SeaWater")),
     "max_error": float(np.max(np.abs(np.array(sea_object.evaluated_positions(obj)) - np.array(want)))),
     "material_uses_group": shading.surface_node(obj.active_material).node_tree.name,
+    "cull_behind": obj.seawater.cull_behind,
 }
 print("RESULT " + json.dumps(out))

@@ -71,7 +71,8 @@ CAMERAS = [  # location, rotation (degrees), lens
 def test_levels_meet_with_no_crack(scene, camera, where):
     """Every edge with one face inside the sea (a level's rim, or the hole it fits in) coincides
     exactly with a one-face edge of the neighbouring level, end for end: no crack and no
-    T-junction. Only the sea's outer rim is left unmatched, and no edge has three faces."""
+    T-junction. Only the sea's outer rim is left unmatched, and the edges of what cull_behind
+    cut away behind the camera's image plane, and no edge has three faces."""
     camera.location, rot, camera.data.lens = where
     camera.rotation_euler = Euler([math.radians(a) for a in rot])
     sea = horizon_sea(scene)
@@ -88,9 +89,39 @@ def test_levels_meet_with_no_crack(scene, camera, where):
     mid = 0.5 * (single[:, :2] + single[:, 2:]) - np.array(camera.location[:2])
     cheb = np.abs(mid).max(axis=1)
     layout = lod.layout(camera.location.z, 120.0, camera_follow.pixel_angle(scene, camera), 1.0)
-    assert cheb.min() > 0.95 * layout.reach, f"an unmatched edge {cheb.min():.1f} m from the camera: a crack"
+    ahead = _in_front(camera, np.column_stack([mid, np.full(len(mid), -camera.location.z)]))
+    near = cheb[ahead]
+    assert near.min() > 0.95 * layout.reach, f"an unmatched edge {near.min():.1f} m from the camera: a crack"
     assert (count == 2).sum() > 4 * layout.n  # the seams were there to be matched
     assert len(co) <= 400_000
+
+
+def _in_front(camera, offsets):
+    """Which offsets from the camera (metres, rows of xyz) lie in front of its image plane."""
+    forward = -np.array(camera.matrix_world.to_3x3().col[2])
+    return offsets @ forward > 0.0
+
+
+@pytest.mark.parametrize(
+    "where, kept",
+    [
+        (((50.0, -20.0, 2.0), (88.0, 0.0, 40.0), 50.0), (0.5, 0.7)),  # level: the far half goes
+        (((50.0, -20.0, 300.0), (0.0, 0.0, 0.0), 50.0), (1.0, 1.0)),  # straight down: all of it stays
+        (((-3000.0, 700.0, 30.0), (60.0, 25.0, 200.0), 10.0), (0.5, 0.85)),  # pitched, rolled, wide
+    ],
+)
+def test_the_sea_behind_the_camera_goes_and_all_in_front_stays(scene, camera, full_hd, where, kept):
+    """cull_behind: every vertex of the whole sea in front of the camera's image plane (as
+    displaced) is a vertex of the culled sea, at the same place; from a level camera about 40%
+    of the vertices go; a camera looking straight down keeps them all."""
+    camera.location, rot, camera.data.lens = where
+    camera.rotation_euler = Euler([math.radians(a) for a in rot])
+    whole = read_evaluated(horizon_sea(scene, cull_behind=False), positions)
+    culled = read_evaluated(horizon_sea(scene), positions)
+    assert kept[0] * len(whole) <= len(culled) <= kept[1] * len(whole)
+    front = whole[_in_front(camera, whole - np.array(camera.location))]
+    key = lambda co: co.round(3).view(np.dtype((np.void, 12))).ravel()  # noqa: E731
+    assert np.isin(key(front), key(culled)).all()
 
 
 def test_a_world_point_keeps_its_height_while_the_camera_moves(scene, camera):

@@ -176,3 +176,69 @@ def test_a_wave_a_level_skips_or_sums_whole_is_exactly_faded_out_or_in():
                 assert np.all(w[inside] == 1.0)
     assert L.whole(np.float64(8.0), 2.0) == 1.0 and L.whole(np.float64(7.99), 2.0) == 0.0  # 4 spacings
     assert L.carried(np.float64(4.01), 2.0) == 1.0 and L.carried(np.float64(4.0), 2.0) == 0.0  # 2 spacings
+
+
+def _strip_points(strips):
+    return {
+        (x0 + i, y0 + j) for x0, y0, nx, ny in strips for i in range(int(nx)) for j in range(int(ny)) if nx > 0 < ny
+    }
+
+
+def test_a_level_looking_along_y_keeps_its_front_half():
+    """Hand-derived: a level camera at a level's centre looking along +y, no margin, keeps the
+    rows j >= 0 of the left and right strips, the whole top strip and none of the bottom one."""
+    n = 8.0
+    strips = L.strips(n, 0.0, 0.0, 0.0)
+    clipped = [L.clip_strip(st, 0.0, 1.0, 0.0, 1.0) for st in strips]
+    bottom, top, left, right = clipped
+    assert bottom[3] == 0 or bottom[2] == 0
+    assert top == strips[1]
+    assert left == (-8.0, 0.0, 5.0, 5.0) and right == (4.0, 0.0, 5.0, 5.0)
+    assert [L.clip_strip(st, 0.0, 1.0, 0.0, 0.0) for st in strips] == list(strips)  # cull off
+
+
+def test_a_clipped_level_keeps_every_point_in_front_of_the_image_plane():
+    """For random view directions (any pitch and roll: a camera looking down keeps everything) the
+    clipped strips hold exactly the strips' points of each row and column that reaches the
+    half-plane, so every point in front of it stays; a level camera drops 35-55% of a level."""
+    rng = np.random.default_rng(11)
+    n = 16.0
+    dropped = []
+    for _ in range(300):
+        f = rng.normal(size=3)
+        f /= np.linalg.norm(f)
+        if rng.uniform() < 0.3:
+            f[2] = 0.0  # a level camera, and some along an axis
+            f /= np.linalg.norm(f)
+            if rng.uniform() < 0.3:
+                f = np.round(f)
+                f /= np.linalg.norm(f)
+        ox, oy = rng.integers(-1, 2, 2).astype(float)
+        limit = float(rng.uniform(-20.0, 20.0))
+        strips = L.strips(n, 0.0, ox, oy)
+        kept = _strip_points([L.clip_strip(st, f[0], f[1], np.float64(limit), 1.0) for st in strips])
+        whole = _strip_points(strips)
+        front = {(i, j) for i, j in whole if f[0] * i + f[1] * j >= limit}
+        assert front <= kept <= whole
+        for x0, y0, nx, ny in (L.clip_strip(st, f[0], f[1], np.float64(limit), 1.0) for st in strips):
+            if nx > 0 and ny > 0:  # tight: each kept row and column reaches the half-plane
+                box = [(x0 + i, y0 + j) for i in range(int(nx)) for j in range(int(ny))]
+                assert {i for i, _ in box if (i, _) in front} == {x0 + i for i in range(int(nx))}
+                assert {j for _, j in box if (_, j) in front} == {y0 + j for j in range(int(ny))}
+    whole = _strip_points(L.strips(n, 0.0, 0.0, 0.0))
+    for yaw in np.linspace(0.0, 2.0 * math.pi, 37):  # a level camera at the level's centre, any yaw
+        fx, fy = math.cos(yaw), math.sin(yaw)
+        kept = _strip_points([L.clip_strip(st, fx, fy, np.float64(0.0), 1.0) for st in L.strips(n, 0.0, 0.0, 0.0)])
+        dropped.append(1.0 - len(kept) / len(whole))
+    assert 0.35 < min(dropped) and max(dropped) < 0.55
+
+
+def test_the_margin_behind_the_camera_by_hand():
+    # A level camera: two cells' diagonal and the waves' reach; looking down, plus the earth's
+    # curve at the level's far corner, (n + 1)^2 s^2 / R: 97^2 x 100^2 / 6371 km = 14.8 m.
+    s, n = 100.0, 96.0
+    assert L.behind_margin(s, n, 3.0, 0.0) == pytest.approx(2 * math.sqrt(2) * s + 3.0)
+    assert L.behind_margin(s, n, 3.0, -1.0) == pytest.approx(2 * math.sqrt(2) * s + 3.0 + 97.0**2 * 1e4 / 6.371e6)
+    # The limit in lattice steps: a camera 10 m up looking straight down at a level centred under
+    # it keeps every point with 0 i + 0 j >= (-1 x 10 - margin) / s, all of them.
+    assert L.behind_limit((0.0, 0.0, -1.0), (0.0, 0.0, 10.0), s, 5.0) == pytest.approx(-0.15)

@@ -59,12 +59,15 @@ def on_load(_filepath=None):
     # the failure is reported on stderr, the file stays as it was saved.
     try:
         patches, manual_foam = migrate.seas_before_extent(), migrate.seas_before_foam_auto()
+        whole = migrate.seas_before_cull()
         old_floats = floating.floats_before_waves()
         if migrate.migrate():
             for obj in patches:
                 sea_object.set_extent(obj, "PATCH")
             for obj in manual_foam:
                 sea_object.set_manual_foam(obj)
+            for obj in whole:
+                sea_object.set_whole_levels(obj)
             for obj in bpy.data.objects:
                 if sea_object.is_sea(obj):
                     update_sea(obj)

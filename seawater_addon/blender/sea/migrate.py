@@ -78,6 +78,12 @@ def seas_before_extent():
     return seas_before(4)
 
 
+def seas_before_cull():
+    """Seas saved before a horizon sea could leave out the sea behind the camera (sea group
+    version < 11): they keep the whole levels, so their renders stay as they were."""
+    return seas_before(11)
+
+
 def seas_before_foam_auto():
     """Seas saved before the foam threshold could be automatic (sea group version < 6): they keep
     the threshold they were saved with."""

@@ -36,6 +36,7 @@ _INPUTS = {
     "Foam Fade": "foam_fade",
     "Foam History": "foam_history",
     "Detail": "detail",
+    "Cull Behind": "cull_behind",
     "Min Wavelength": "min_wavelength",
 }
 
@@ -184,6 +185,11 @@ def _set_quietly(obj, **values):
 
 def set_extent(obj, extent):
     _set_quietly(obj, extent=extent)
+
+
+def set_whole_levels(obj):
+    """A sea saved before cull_behind keeps its sea behind the camera."""
+    _set_quietly(obj, cull_behind=False)
 
 
 def set_manual_foam(obj):
