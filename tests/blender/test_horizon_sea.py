@@ -124,6 +124,18 @@ def test_the_sea_behind_the_camera_goes_and_all_in_front_stays(scene, camera, fu
     assert np.isin(key(front), key(culled)).all()
 
 
+def test_a_panoramic_camera_keeps_the_sea_behind_it(scene, camera, full_hd):
+    """A panoramic camera sees all around: cull_behind leaves it the whole levels."""
+    camera.location, camera.rotation_euler = (0.0, 0.0, 2.0), Euler((math.radians(88.0), 0.0, 0.0))
+    whole = read_evaluated(horizon_sea(scene, cull_behind=False), positions)
+    camera.data.type = "PANO"
+    sea = horizon_sea(scene)
+    assert len(read_evaluated(sea, positions)) == len(whole)
+    camera.data.type = "PERSP"
+    derive.on_depsgraph_update(scene, None)
+    assert len(read_evaluated(sea, positions)) < 0.8 * len(whole)
+
+
 def test_a_world_point_keeps_its_height_while_the_camera_moves(scene, camera):
     camera.location = (10.0, 20.0, 30.0)
     sea = horizon_sea(scene)

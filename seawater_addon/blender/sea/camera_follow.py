@@ -40,7 +40,18 @@ def update_inputs(obj, scene):
     changed = changed or compat.modifier_input(mod, camera_ident) != s.camera
     if changed:
         sea_object.set_camera_inputs(obj, s.camera, angle)
+    # A panoramic camera sees behind itself: it gets the whole levels, whatever cull_behind says.
+    cull_ident = node_groups.groups.socket_identifier(mod.node_group, "Cull Behind")
+    cull = s.cull_behind and not panoramic(followed_camera(obj, scene))
+    if compat.modifier_input(mod, cull_ident) != cull:
+        compat.set_modifier_input(mod, cull_ident, cull)
+        obj.update_tag()
+        changed = True
     return changed
+
+
+def panoramic(camera) -> bool:
+    return camera is not None and camera.type == "CAMERA" and camera.data.type == "PANO"
 
 
 def camera_height(obj, camera) -> float:
