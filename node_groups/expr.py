@@ -160,8 +160,8 @@ def _vmath(b: Builder, op, *args, out="Vector"):
 
 def _binary(op, a, c) -> Value:
     b = a.b if isinstance(a, Sock) else c.b
-    av = isinstance(a, Sock) and a.vector
-    cv = isinstance(c, Sock) and c.vector
+    av = (isinstance(a, Sock) and a.vector) or (not isinstance(a, Sock) and np.ndim(a) == 1)
+    cv = (isinstance(c, Sock) and c.vector) or (not isinstance(c, Sock) and np.ndim(c) == 1)
     if not (av or cv):
         return _math(b, op, a, c)
     if (av and cv) or op in ("ADD", "SUBTRACT"):
@@ -328,6 +328,50 @@ def splat(x) -> Value:
     comb = b.node("ShaderNodeCombineXYZ", depth=b.depth(x))
     for axis in "XYZ":
         b.link(x.socket, input_socket(comb, axis))
+    return Sock(b, output_socket(comb, "Vector"), vector=True)
+
+
+def vmuladd(a, c, d) -> Value:
+    """a * c + d per component of vectors, in one node (Vector Math MULTIPLY_ADD)."""
+    return _vmath(_builder(a, c, d), "MULTIPLY_ADD", a, c, d) if _is_node(a, c, d) else a * c + d
+
+
+def vsin(v) -> Value:
+    """Component-wise sine of a vector: three waves' phases in one node."""
+    return _vmath(v.b, "SINE", v) if _is_node(v) else np.sin(v)
+
+
+def vsmoothstep(lo, hi, x) -> Value:
+    """smoothstep per component of the vector x, between the per-component bounds lo and hi:
+    one Map Range node (vector, Smooth Step)."""
+    if not _is_node(lo, hi, x):
+        t = np.clip((np.asarray(x) - lo) / (np.asarray(hi) - lo), 0.0, 1.0)
+        return t * t * (3.0 - 2.0 * t)
+    b = _builder(lo, hi, x)
+    n = b.node(
+        "ShaderNodeMapRange", depth=b.depth(lo, hi, x), data_type="FLOAT_VECTOR", interpolation_type="SMOOTHSTEP"
+    )
+    for ident, a in (("Vector", x), ("From_Min_FLOAT3", lo), ("From_Max_FLOAT3", hi)):
+        if isinstance(a, Sock):
+            b.link(a.socket, input_socket(n, ident))
+        else:
+            _set_vector(input_socket(n, ident), a)
+    _set_vector(input_socket(n, "To_Min_FLOAT3"), (0.0, 0.0, 0.0))
+    _set_vector(input_socket(n, "To_Max_FLOAT3"), (1.0, 1.0, 1.0))
+    return Sock(b, output_socket(n, "Vector"), vector=True)
+
+
+def combine(x, y, z) -> Value:
+    """The vector (x, y, z) of three floats."""
+    if not _is_node(x, y, z):
+        return np.stack(np.broadcast_arrays(*(np.asarray(c, np.float64) for c in (x, y, z))), axis=-1)
+    b = _builder(x, y, z)
+    comb = b.node("ShaderNodeCombineXYZ", depth=b.depth(x, y, z))
+    for axis, c in zip("XYZ", (x, y, z), strict=True):
+        if isinstance(c, Sock):
+            b.link(c.socket, input_socket(comb, axis))
+        else:
+            _set_float(input_socket(comb, axis), c)
     return Sock(b, output_socket(comb, "Vector"), vector=True)
 
 

@@ -10,12 +10,12 @@ with Blender alone. Needs bpy (only when called).
 
 from __future__ import annotations
 
-from . import expr, lod, waves
+from . import expr, far_waves, lod, waves
 from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 11  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 12  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
@@ -29,6 +29,8 @@ VERSION = 11  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 #     waves it carries whole without their fade
 # 11: Cull Behind: levels past the first keep only the bounding boxes of their strips in front of
 #     the camera's image plane
+# 12: the far waves' pixel inputs for the shader (node_groups.far_waves): the inverse local
+#     spacing and the pixel's footprint and stretch
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -39,6 +41,8 @@ ATTR_FOAM = "seawater_foam"
 ATTR_JACOBIAN = "seawater_jacobian"
 ATTR_LOST_SLOPE = "seawater_slope_lost"  # mean-square slope the horizon sea's fade left to the shader
 ATTR_DETAIL_LOST = "seawater_detail_lost"  # share of the detail map's slopes narrower than a pixel
+ATTR_INVERSE_SPACING = "seawater_inverse_spacing"  # 1 / the local vertex spacing (far_waves)
+ATTR_FOOTPRINT = "seawater_footprint"  # (stretch x, stretch y, 1 / footprint^2) of a pixel (far_waves)
 UV_MAP = "UVMap"
 EXTENTS = ("PATCH", "HORIZON")  # the Extent input's values, in order
 
@@ -162,6 +166,13 @@ def _displaced(b, gin, inp, cam, horizon, t, flat, spacing):
     b.link(uv.outputs["Geometry"], detail.inputs["Geometry"])
     b.link(lost_map, detail.inputs["Value"])
     rest = detail.outputs["Geometry"]
+    # What the shader needs to draw the waves the geometry fades out (node_groups.far_waves).
+    qx, qy, inverse_f2 = far_waves.pixel(dx, dy, footprint, lod.camera_height(cam["z"]))
+    pixel = b.node("GeometryNodeStoreNamedAttribute", depth=68, data_type="FLOAT_VECTOR", domain="POINT")
+    pixel.inputs["Name"].default_value = ATTR_FOOTPRINT
+    b.link(rest, pixel.inputs["Geometry"])
+    b.link(expr.combine(qx, qy, inverse_f2).socket, pixel.inputs["Value"])
+    rest = pixel.outputs["Geometry"]
 
     count = b.node("GeometryNodeAttributeDomainSize", depth=61, component="MESH")
     b.link(gin.outputs["Wave Table"], count.inputs["Geometry"])
@@ -177,6 +188,12 @@ def _displaced(b, gin, inp, cam, horizon, t, flat, spacing):
     drop = _pick(b, "FLOAT", horizon, 0.0, drop, depth=70)
     least, greatest = lod.level_spacings(cam["s0"], spacing, cam["n"])
     lod_in = {"horizon": horizon, "band": lod.fade_band(local), "least": least, "greatest": greatest, "drop": drop}
+    inverse = _pick(b, "FLOAT", horizon, far_waves.PATCH_INVERSE_SPACING, (1.0 / local).socket, depth=70)
+    spaced = b.node("GeometryNodeStoreNamedAttribute", depth=71, data_type="FLOAT", domain="POINT")
+    spaced.inputs["Name"].default_value = ATTR_INVERSE_SPACING
+    b.link(rest, spaced.inputs["Geometry"])
+    b.link(inverse, spaced.inputs["Value"])
+    rest = spaced.outputs["Geometry"]
 
     # The choppy sea sums six terms per wave; the paper's pure height field (choppiness 0)
     # needs only H, and its Jacobian is 1 everywhere. A Switch on a single value evaluates

@@ -27,7 +27,7 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 11  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 12  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
@@ -37,6 +37,8 @@ VERSION = 11  # 5: Shader Through Volume and Volume outputs (Cycles depth colour
 # 9: Floor Depth 0 means automatic: the floor lies at Sea Depth, the sea's own water depth
 # 10: Floor Plane, Floor Color: EEVEE shows a known flat floor where the refracted ray meets it
 # 11: the view from under the water: Snell's window, total internal reflection, the view ray's absorption
+# 12: Far Slope, the slope (dH/dx, dH/dy, 0) of the waves a horizon sea's geometry fades out
+#     (node_groups.far_waves), tilts the shading normal
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -71,6 +73,7 @@ INPUTS = (
     # refracted view ray meets it) instead of screen-space refraction, whose rays leave the frame.
     ("Floor Plane", "FLOAT", 0.0, 0.0, 1.0),
     ("Floor Color", "COLOR", (0.0, 0.0, 0.0, 1.0)),
+    ("Far Slope", "VECTOR", (0.0, 0.0, 0.0)),  # world space; the normal n becomes n - Far Slope
 )
 # Terms also available as plain values, for AOV passes (compiled only where something uses them).
 PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
@@ -127,7 +130,9 @@ def _build(tree):
     def facing(v):
         return scale(v, 2.0 * greater(dot(v, Ng), 0.0) - 1.0)
 
-    N_shading = normalize(vmix(facing(N_geo), facing(inp("Normal", True)), use_map * sqrt(1.0 - lost)))
+    # The far waves' slope tilts both normals (a height field's normal is (-dH/dx, -dH/dy, 1)).
+    far = inp("Far Slope", True)
+    N_shading = normalize(vmix(facing(N_geo - far), facing(inp("Normal", True) - far), use_map * sqrt(1.0 - lost)))
     N = optics.valid_reflection_normal(Ng, V, N_shading)
     I = scale(V, -1.0)
     L = normalize(inp("Sun Direction", True))

@@ -351,6 +351,13 @@ SHADING_SPECS = (
     Spec("detail_tile", float, 20.0, 0.0, 1e4, lo_open=True, doc="Size of one tile of the detail map, metres"),
     Spec("detail_size", int, 512, 16, 8192, doc="Pixels per side of the detail normal map"),
     Spec("foam", bool, True, doc="Foam where the surface folds"),
+    Spec(
+        "far_waves",
+        bool,
+        True,
+        doc="Horizon sea: draw the waves its far geometry is too coarse for as shading normals, "
+        "down to 4 pixels a wave (Cycles: 1.3-1.4x a frame with 32 waves); off: they go to the roughness",
+    ),
 )
 SHADING = spec_table(SHADING_SPECS)
 

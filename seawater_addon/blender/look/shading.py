@@ -15,7 +15,7 @@ from ...core import waves as W
 from ...core.params import SHADING_SPECS, SeaParams, defaults
 from ...node_library import node_groups
 from .. import compat
-from . import images
+from . import far_shading, images
 from .node_build import new_node
 
 surface = node_groups.surface
@@ -102,6 +102,11 @@ def apply_shading(material, shading: dict, only=None):
     if only is None or "volume" in only:
         material["seawater_volume"] = bool(shading["volume"])
         _wire_outputs(material)
+    lost = material.node_tree.nodes.get(LOST_SLOPE)  # a material made before it draws none
+    if (only is None or "far_waves" in only) and not shading["far_waves"] and lost is not None:
+        far_shading.remove(material, node, lost.outputs["Fac"])
+    elif only is not None and "far_waves" in only:
+        far_shading.mark(material)  # drawn from the sea's next derive
     nmap = material.node_tree.nodes.get("Detail Normal Map")
     if nmap is not None and (only is None or "normal_map_strength" in only):
         nmap.inputs["Strength"].default_value = shading["normal_map_strength"]
@@ -131,6 +136,7 @@ MAP_KEY = "seawater_map_key"  # on a detail map: what its pixels were made from
 DETAIL_TILE, DETAIL_SIZE = "seawater_detail_tile", "seawater_detail_size"  # on a sea material
 FRAME_RATE = "seawater_frame_rate"  # on a sea material: the rate its detail scroll was derived for
 SLOPES = "seawater_slopes"  # on a sea material: (Cox-Munk total, geometry, map band) mean-square slopes
+LOST_SLOPE = "SeaWater Lost Slope"  # the Attribute node of the geometry's lost slope
 DETAIL_GAIN = "SeaWater Detail Gain"  # the Value node scaling the detail map's slopes
 FLAT_NORMAL = (0.5, 0.5, 1.0)  # the up normal (0, 0, 1) encoded as a colour
 
@@ -158,6 +164,14 @@ def derive_material(material, sea: SeaParams, scene):
         loc.driver_remove("default_value")
         for axis, rate in enumerate(layer.uv_per_second):
             _time_driver(loc, axis, -rate, sea, scene)
+    if material.get(far_shading.FAR):
+        far_shading.derive(
+            material,
+            sea,
+            nt.nodes[GROUP_NODE],
+            nt.nodes[LOST_SLOPE].outputs["Fac"],
+            lambda socket, index, rate: _time_driver(socket, index, rate, sea, scene),
+        )
     nt.nodes[FOAM_TEXTURE].inputs["Scale"].default_value = sea.size / FOAM_TEXTURE_SIZE
     group = nt.nodes[GROUP_NODE]
     if "Sea Depth" in group.inputs:  # a Floor Depth of 0 puts the floor at the sea's depth
@@ -278,6 +292,7 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     _link(nt, _foam_texture(nt, foam.outputs["Fac"]), group.inputs["Foam Amount"])
     # A horizon sea's far geometry leaves its short waves' slopes to the highlight's roughness.
     lost = new_node(nt, "ShaderNodeAttribute")
+    lost.name = lost.label = LOST_SLOPE
     lost.attribute_name = node_groups.sea.ATTR_LOST_SLOPE
     lost.location = (-200, -450)
     _link(nt, lost.outputs["Fac"], group.inputs["Slope Variance"])
@@ -345,6 +360,8 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     _link(nt, scaled.outputs["Vector"], nmap.inputs["Color"])
     _link(nt, nmap.outputs["Normal"], group.inputs["Normal"])
 
+    if shading["far_waves"]:
+        far_shading.mark(mat)
     derive_material(mat, sea, scene or bpy.context.scene)
     apply_shading(mat, shading)
     # Cycles: the highlight is emission, but the sea must not become a mesh light of a million

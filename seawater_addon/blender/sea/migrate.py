@@ -15,6 +15,7 @@ GROUPS = {
     node_groups.sea.NAME: (node_groups.sea.VERSION, node_groups.sea.ensure),
     node_groups.surface.NAME: (node_groups.surface.VERSION, node_groups.surface.ensure),
     node_groups.floating.NAME: (node_groups.floating.VERSION, node_groups.floating.ensure),
+    node_groups.far_waves.NAME: (node_groups.far_waves.VERSION, node_groups.far_waves.ensure),
 }
 
 
