@@ -29,8 +29,8 @@ VERSION = 12  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 #     waves it carries whole without their fade
 # 11: Cull Behind: levels past the first keep only the bounding boxes of their strips in front of
 #     the camera's image plane
-# 12: the far waves' pixel inputs for the shader (node_groups.far_waves): the inverse local
-#     spacing and the pixel's footprint and stretch
+# 12: the far waves' pixel inputs for the shader (node_groups.far_waves): the pixel's stretch
+#     and footprint and the inverse local spacing
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -41,8 +41,9 @@ ATTR_FOAM = "seawater_foam"
 ATTR_JACOBIAN = "seawater_jacobian"
 ATTR_LOST_SLOPE = "seawater_slope_lost"  # mean-square slope the horizon sea's fade left to the shader
 ATTR_DETAIL_LOST = "seawater_detail_lost"  # share of the detail map's slopes narrower than a pixel
-ATTR_INVERSE_SPACING = "seawater_inverse_spacing"  # 1 / the local vertex spacing (far_waves)
-ATTR_FOOTPRINT = "seawater_footprint"  # (stretch x, stretch y, 1 / footprint^2) of a pixel (far_waves)
+# For the far waves (node_groups.far_waves): (stretch x, stretch y, 1 / footprint^2) of a pixel
+# and 1 / the local vertex spacing, as a colour's RGB and alpha.
+ATTR_FAR = "seawater_far"
 UV_MAP = "UVMap"
 EXTENTS = ("PATCH", "HORIZON")  # the Extent input's values, in order
 
@@ -166,13 +167,6 @@ def _displaced(b, gin, inp, cam, horizon, t, flat, spacing):
     b.link(uv.outputs["Geometry"], detail.inputs["Geometry"])
     b.link(lost_map, detail.inputs["Value"])
     rest = detail.outputs["Geometry"]
-    # What the shader needs to draw the waves the geometry fades out (node_groups.far_waves).
-    qx, qy, inverse_f2 = far_waves.pixel(dx, dy, footprint, lod.camera_height(cam["z"]))
-    pixel = b.node("GeometryNodeStoreNamedAttribute", depth=68, data_type="FLOAT_VECTOR", domain="POINT")
-    pixel.inputs["Name"].default_value = ATTR_FOOTPRINT
-    b.link(rest, pixel.inputs["Geometry"])
-    b.link(expr.combine(qx, qy, inverse_f2).socket, pixel.inputs["Value"])
-    rest = pixel.outputs["Geometry"]
 
     count = b.node("GeometryNodeAttributeDomainSize", depth=61, component="MESH")
     b.link(gin.outputs["Wave Table"], count.inputs["Geometry"])
@@ -188,12 +182,19 @@ def _displaced(b, gin, inp, cam, horizon, t, flat, spacing):
     drop = _pick(b, "FLOAT", horizon, 0.0, drop, depth=70)
     least, greatest = lod.level_spacings(cam["s0"], spacing, cam["n"])
     lod_in = {"horizon": horizon, "band": lod.fade_band(local), "least": least, "greatest": greatest, "drop": drop}
+    # What the shader needs to draw the waves the geometry fades out (node_groups.far_waves), in
+    # one store: each store is a pass over every vertex.
     inverse = _pick(b, "FLOAT", horizon, far_waves.PATCH_INVERSE_SPACING, (1.0 / local).socket, depth=70)
-    spaced = b.node("GeometryNodeStoreNamedAttribute", depth=71, data_type="FLOAT", domain="POINT")
-    spaced.inputs["Name"].default_value = ATTR_INVERSE_SPACING
-    b.link(rest, spaced.inputs["Geometry"])
-    b.link(inverse, spaced.inputs["Value"])
-    rest = spaced.outputs["Geometry"]
+    qx, qy, inverse_f2 = far_waves.pixel(dx, dy, footprint, lod.camera_height(cam["z"]))
+    pixel = b.node("FunctionNodeCombineColor", depth=71)
+    for name, value in (("Red", qx), ("Green", qy), ("Blue", inverse_f2)):
+        b.link(value.socket, pixel.inputs[name])
+    b.link(inverse, pixel.inputs["Alpha"])
+    far = b.node("GeometryNodeStoreNamedAttribute", depth=72, data_type="FLOAT_COLOR", domain="POINT")
+    far.inputs["Name"].default_value = ATTR_FAR
+    b.link(rest, far.inputs["Geometry"])
+    b.link(pixel.outputs["Color"], far.inputs["Value"])
+    rest = far.outputs["Geometry"]
 
     # The choppy sea sums six terms per wave; the paper's pure height field (choppiness 0)
     # needs only H, and its Jacobian is 1 everywhere. A Switch on a single value evaluates

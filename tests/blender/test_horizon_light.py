@@ -23,10 +23,10 @@ from seawater_addon.node_library import node_groups as ng
 HEIGHT = 10.0  # the camera above the water: its horizon is 11.3 km away
 
 
-def _read(me, name, width=1):
-    out = np.empty(len(me.vertices) * width, np.float32)
-    me.attributes[name].data.foreach_get("value" if width == 1 else "vector", out)
-    return out.reshape(-1, width) if width > 1 else out
+def _read(me, name):
+    out = np.empty(len(me.vertices), np.float32)
+    me.attributes[name].data.foreach_get("value", out)
+    return out
 
 
 def _slopes(sea, at, far):
@@ -44,8 +44,9 @@ def _slopes(sea, at, far):
         co = np.empty(n * 3, np.float32)
         me.vertices.foreach_get("co", co)
         lost = _read(me, ng.sea.ATTR_LOST_SLOPE)
-        inverse_spacing = _read(me, ng.sea.ATTR_INVERSE_SPACING)
-        footprint = _read(me, ng.sea.ATTR_FOOTPRINT, 3)
+        far_inputs = np.empty(n * 4, np.float32)
+        me.attributes[ng.sea.ATTR_FAR].data.foreach_get("color", far_inputs)
+        footprint, inverse_spacing = far_inputs.reshape(-1, 4)[:, :3], far_inputs.reshape(-1, 4)[:, 3]
         corner = np.empty(len(me.loops) * 3, np.float32)
         me.corner_normals.foreach_get("vector", corner)
         index = np.empty(len(me.loops), np.int32)

@@ -111,11 +111,10 @@ def _build(nt, sea, trios, group, lost):
     clock = node("ShaderNodeValue", 1, 2)
     clock.name = clock.label = FRAME + " Time"
     pixel["Time"] = splat(clock.outputs["Value"], 2)
-    spacing = node("ShaderNodeAttribute", 1, 3, attribute_name=node_groups.sea.ATTR_INVERSE_SPACING)
-    pixel["Inverse Spacing"] = splat(spacing.outputs["Fac"], 3)
-    foot = node("ShaderNodeAttribute", 0, 4, attribute_name=node_groups.sea.ATTR_FOOTPRINT)
+    far = node("ShaderNodeAttribute", 0, 4, attribute_name=node_groups.sea.ATTR_FAR)
+    pixel["Inverse Spacing"] = splat(far.outputs["Alpha"], 3)
     parts = node("ShaderNodeSeparateXYZ", 1, 4)
-    nt.links.new(foot.outputs["Vector"], parts.inputs["Vector"])
+    nt.links.new(far.outputs["Color"], parts.inputs["Vector"])
     for y, (name, axis) in enumerate((("Stretch X", "X"), ("Stretch Y", "Y"), ("Inverse Footprint Squared", "Z"))):
         pixel[name] = splat(parts.outputs[axis], 4 + y)
     total = None
