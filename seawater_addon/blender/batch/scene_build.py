@@ -100,8 +100,6 @@ def _fill(scene, spec: SceneSpec):
         file_format=r["format"],
         deterministic=True,
     )
-    if sea is not None:  # sized for the render just set, and whole for a panoramic camera
-        camera_follow.update_inputs(sea, scene)
     return scene
 
 

@@ -24,6 +24,7 @@ FRAME = "SeaWater Far Waves"
 TRIO = "SeaWater Far Trio {}"
 FAR = "seawater_far_waves"  # on a sea material: it draws far waves (materials made before do not)
 _FAR_WAVES = node_groups.far_waves
+expr = node_groups.expr
 
 
 def mark(material):
@@ -82,64 +83,42 @@ def _build(nt, sea, trios, group, lost):
     frame = new_node(nt, "NodeFrame")
     frame.name = frame.label = FRAME
     frame["size"] = sea.size
-    made = []
-
-    def node(idname, x, y, **props):
-        n = new_node(nt, idname)
-        for k, v in props.items():
-            setattr(n, k, v)
-        n.location = (-2600 + 180 * x, -900 - 160 * y)
-        made.append(n)
-        return n
-
-    def splat(socket, y):
-        comb = node("ShaderNodeCombineXYZ", 2, y)
-        for axis in "XYZ":
-            nt.links.new(socket, comb.inputs[axis])
-        return comb.outputs["Vector"]
-
-    uv = node("ShaderNodeUVMap", 0, 0, uv_map=node_groups.sea.UV_MAP)
-    sep = node("ShaderNodeSeparateXYZ", 1, 0)
-    nt.links.new(uv.outputs["UV"], sep.inputs["Vector"])
-    pixel = {}
-    for y, axis in enumerate("XY"):  # the rest position: (uv - 1/2) size (node_groups.sea's UVs)
-        rest = node("ShaderNodeMath", 1.5, y, operation="MULTIPLY_ADD")
-        nt.links.new(sep.outputs[axis], rest.inputs[0])
-        rest.inputs[1].default_value = sea.size
-        rest.inputs[2].default_value = -0.5 * sea.size
-        pixel[axis] = splat(rest.outputs["Value"], y)
-    clock = node("ShaderNodeValue", 1, 2)
+    before = set(nt.nodes)
+    b = expr.Builder(nt, x0=-2600.0)
+    S = expr.Sock
+    uv = b.node("ShaderNodeUVMap", uv_map=node_groups.sea.UV_MAP)
+    sep = b.node("ShaderNodeSeparateXYZ", depth=1)
+    b.link(uv.outputs["UV"], sep.inputs["Vector"])
+    # The rest position: (uv - 1/2) size (node_groups.sea's UVs).
+    pixel = {a: expr.splat(expr.muladd(S(b, sep.outputs[a]), sea.size, -0.5 * sea.size)) for a in "XY"}
+    clock = b.node("ShaderNodeValue")
     clock.name = clock.label = FRAME + " Time"
-    pixel["Time"] = splat(clock.outputs["Value"], 2)
-    far = node("ShaderNodeAttribute", 0, 4, attribute_name=node_groups.sea.ATTR_FAR)
-    pixel["Inverse Spacing"] = splat(far.outputs["Alpha"], 3)
-    parts = node("ShaderNodeSeparateXYZ", 1, 4)
-    nt.links.new(far.outputs["Color"], parts.inputs["Vector"])
-    for y, (name, axis) in enumerate((("Stretch X", "X"), ("Stretch Y", "Y"), ("Inverse Footprint Squared", "Z"))):
-        pixel[name] = splat(parts.outputs[axis], 4 + y)
+    pixel["Time"] = expr.splat(S(b, clock.outputs["Value"]))
+    far = b.node("ShaderNodeAttribute", attribute_name=node_groups.sea.ATTR_FAR)
+    pixel["Inverse Spacing"] = expr.splat(S(b, far.outputs["Alpha"]))
+    parts = b.node("ShaderNodeSeparateXYZ", depth=1)
+    b.link(far.outputs["Color"], parts.inputs["Vector"])
+    for name, axis in (("Stretch X", "X"), ("Stretch Y", "Y"), ("Inverse Footprint Squared", "Z")):
+        pixel[name] = expr.splat(S(b, parts.outputs[axis]))
     total = None
     for i in range(trios):
-        t = node("ShaderNodeGroup", 3 + i, 0)
+        t = b.node("ShaderNodeGroup", depth=4 + i)
         t.node_tree = _FAR_WAVES.ensure()
         t.name = t.label = TRIO.format(i)
         for name in _FAR_WAVES.PIXEL_INPUTS:
-            nt.links.new(pixel[name], t.inputs[name])
+            b.link(pixel[name].socket, t.inputs[name])
         if total is not None:
-            nt.links.new(total, t.inputs["Sum"])
+            b.link(total, t.inputs["Sum"])
         total = t.outputs["Sum"]
-    out = node("ShaderNodeSeparateXYZ", 3 + trios, 0)
-    nt.links.new(total, out.inputs["Vector"])
-    slope = node("ShaderNodeCombineXYZ", 4 + trios, 0)
-    for axis in "XY":
-        nt.links.new(out.outputs[axis], slope.inputs[axis])
-    world = node(
-        "ShaderNodeVectorTransform", 5 + trios, 0, vector_type="VECTOR", convert_from="OBJECT", convert_to="WORLD"
+    out = b.node("ShaderNodeSeparateXYZ", depth=4 + trios)
+    b.link(total, out.inputs["Vector"])
+    slope = expr.combine(S(b, out.outputs["X"]), S(b, out.outputs["Y"]), 0.0)
+    world = b.node(
+        "ShaderNodeVectorTransform", depth=6 + trios, vector_type="VECTOR", convert_from="OBJECT", convert_to="WORLD"
     )
-    nt.links.new(slope.outputs["Vector"], world.inputs["Vector"])
-    nt.links.new(world.outputs["Vector"], group.inputs["Far Slope"])
-    rough = node("ShaderNodeMath", 5 + trios, 1, operation="SUBTRACT")  # what is drawn leaves the roughness
-    nt.links.new(lost, rough.inputs[0])
-    nt.links.new(out.outputs["Z"], rough.inputs[1])
-    nt.links.new(rough.outputs["Value"], group.inputs["Slope Variance"])
-    for n in made:
-        n.parent = frame
+    b.link(slope.socket, world.inputs["Vector"])
+    b.link(world.outputs["Vector"], group.inputs["Far Slope"])
+    rough = S(b, lost) - S(b, out.outputs["Z"])  # what is drawn leaves the roughness
+    b.link(rough.socket, group.inputs["Slope Variance"])
+    for node in set(nt.nodes) - before:
+        node.parent = frame

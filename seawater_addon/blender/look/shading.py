@@ -105,8 +105,6 @@ def apply_shading(material, shading: dict, only=None):
     lost = material.node_tree.nodes.get(LOST_SLOPE)  # a material made before it draws none
     if (only is None or "far_waves" in only) and not shading["far_waves"] and lost is not None:
         far_shading.remove(material, node, lost.outputs["Fac"])
-    elif only is not None and "far_waves" in only:
-        far_shading.mark(material)  # drawn from the sea's next derive
     nmap = material.node_tree.nodes.get("Detail Normal Map")
     if nmap is not None and (only is None or "normal_map_strength" in only):
         nmap.inputs["Strength"].default_value = shading["normal_map_strength"]
