@@ -91,8 +91,8 @@ def _memory_probe(z):
     print(None if empty is None else _resident_mb() - empty)
 
 
-def _horizon_ms(scene, waves, repeats, cull_behind=True):
-    sea = sea_object.create_sea(scene.collection, SeaParams(waves=waves, cull_behind=cull_behind))
+def _horizon_ms(scene, waves, repeats, **settings):
+    sea = sea_object.create_sea(scene.collection, SeaParams(waves=waves, **settings))
     camera_follow.update_inputs(sea, scene)
     return sea, _eval_ms(sea, repeats=repeats)
 
@@ -117,6 +117,10 @@ def run(quick=False):
         whole, whole_ms = _horizon_ms(scene, 16, repeats, cull_behind=False)
         whole_n = _vertices(whole)
         bpy.data.objects.remove(whole)
+        # The sea beside the view too (cull_sides off): the image plane's cut alone.
+        behind, behind_ms = _horizon_ms(scene, 16, repeats, cull_sides=False)
+        behind_n = _vertices(behind)
+        bpy.data.objects.remove(behind)
         sea, ms = _horizon_ms(scene, 16, repeats)
         n = _vertices(sea)
         added_mb = _memory_mb(z)
@@ -133,6 +137,8 @@ def run(quick=False):
             "ms_per_wave": (ms - one_ms) / 15.0,
             "vertices_whole": whole_n,
             "ms_whole": whole_ms,
+            "vertices_behind_only": behind_n,
+            "ms_behind_only": behind_ms,
             "memory_mb": added_mb,
             "levels": layout.levels,
             "ring": layout.n,
@@ -149,7 +155,8 @@ def run(quick=False):
         print(
             f"camera at {z:5.0f} m: {n:7d} vertices in {layout.levels} levels of n={layout.n}, {ms:6.1f} ms "
             f"({one_ms:.1f} with one wave, {row['ms_per_wave']:.2f} a wave more; whole levels {whole_n} "
-            f"vertices in {whole_ms:.1f} ms), +{added_mb or 0:.0f} MB | "
+            f"vertices in {whole_ms:.1f} ms; the sea beside the view too {behind_n} in {behind_ms:.1f} ms), "
+            f"+{added_mb or 0:.0f} MB | "
             f"a patch of spacing {layout.s0:.2f} m to the horizon: {patch_n:.3g} vertices, ~{patch_ms:.3g} ms "
             f"({patch_n / n:.0f}x the vertices) | per million vertices: horizon {row['ms_per_mvertex']:.0f} ms, "
             f"patch {row['patch_ms_per_mvertex']:.0f} ms, Ocean modifier {row['ocean_ms_per_mvertex']:.0f} ms"
@@ -167,15 +174,17 @@ def markdown(rows):
         f"{PATCH_PROBE}^2 patch times its vertices (it would not fit in memory).",
         "",
         "| camera height | vertices | levels x ring | ms | ms with 1 wave / a wave more | whole levels: vertices, ms "
+        "| beside the view too: vertices, ms "
         "| memory added | patch vertices | patch ms (estimated) | vertices / time saved "
         "| ms per M vertices: horizon / patch / Ocean |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         mb = "n/a" if r["memory_mb"] is None else f"{r['memory_mb']:.0f} MB"
         out.append(
             f"| {r['height']:g} m | {r['vertices']} | {r['levels']} x {r['ring']} | {r['ms']:.1f} | "
-            f"{r['ms_one_wave']:.1f} / {r['ms_per_wave']:.2f} | {r['vertices_whole']}, {r['ms_whole']:.1f} | {mb} | "
+            f"{r['ms_one_wave']:.1f} / {r['ms_per_wave']:.2f} | {r['vertices_whole']}, {r['ms_whole']:.1f} | "
+            f"{r['vertices_behind_only']}, {r['ms_behind_only']:.1f} | {mb} | "
             f"{r['patch_vertices']:.3g} | {r['patch_ms_estimated']:.3g} | "
             f"{r['vertex_ratio']:.0f}x / {r['time_ratio']:.0f}x | "
             f"{r['ms_per_mvertex']:.0f} / {r['patch_ms_per_mvertex']:.0f} / {r['ocean_ms_per_mvertex']:.0f} |"
@@ -190,7 +199,8 @@ def markdown(rows):
         "those it carries whole without their fade, and fades the rest per vertex (from 2 m, 44, 32 and 68 of the "
         "144 wave-level pairs), so a wave more costs a cosine, a sine and a few multiply-adds over part of the "
         "vertices. Levels past the first build no sea behind the camera's image plane (cull_behind, on by "
-        "default); *whole levels* is the same sea with it off. See docs/architecture.md.",
+        "default) nor beside its view (cull_sides, on by default); *whole levels* is the same sea with both off, "
+        "*beside the view too* with cull_sides off. See docs/architecture.md.",
     ]
     return "\n".join(out) + "\n"
 

@@ -209,12 +209,23 @@ def muladd(a, c, d) -> Value:
     return _math(_builder(a, c, d), "MULTIPLY_ADD", a, c, d) if _is_node(a, c, d) else a * c + d
 
 
+def _any_vector(*args):
+    return any(isinstance(a, Sock) and a.vector for a in args)
+
+
+def _elementwise(op, *args):
+    """A Math node, or the Vector Math node of the same operation where an argument is a vector
+    (per component: one node for three values)."""
+    b = _builder(*args)
+    return _vmath(b, op, *args) if _any_vector(*args) else _math(b, op, *args)
+
+
 def minimum(a, c) -> Value:
-    return _math(_builder(a, c), "MINIMUM", a, c) if _is_node(a, c) else np.minimum(a, c)
+    return _elementwise("MINIMUM", a, c) if _is_node(a, c) else np.minimum(a, c)
 
 
 def maximum(a, c) -> Value:
-    return _math(_builder(a, c), "MAXIMUM", a, c) if _is_node(a, c) else np.maximum(a, c)
+    return _elementwise("MAXIMUM", a, c) if _is_node(a, c) else np.maximum(a, c)
 
 
 def clamp(x, lo, hi) -> Value:
@@ -278,11 +289,11 @@ def normalize(v) -> Value:
 
 
 def floor(x) -> Value:
-    return _math(x.b, "FLOOR", x) if _is_node(x) else np.floor(x)
+    return _elementwise("FLOOR", x) if _is_node(x) else np.floor(x)
 
 
 def ceil(x) -> Value:
-    return _math(x.b, "CEIL", x) if _is_node(x) else np.ceil(x)
+    return _elementwise("CEIL", x) if _is_node(x) else np.ceil(x)
 
 
 def absolute(x) -> Value:
@@ -373,6 +384,17 @@ def combine(x, y, z) -> Value:
         else:
             _set_float(input_socket(comb, axis), c)
     return Sock(b, output_socket(comb, "Vector"), vector=True)
+
+
+def swap_xy(v) -> Value:
+    """The vector (y, x, 0) of v = (x, y, z)."""
+    if not _is_node(v):
+        v = np.asarray(v, np.float64)
+        return np.stack([v[..., 1], v[..., 0], np.zeros_like(v[..., 0])], axis=-1)
+    b = v.b
+    sep = b.node("ShaderNodeSeparateXYZ", depth=b.depth(v))
+    b.link(v.socket, input_socket(sep, "Vector"))
+    return combine(Sock(b, output_socket(sep, "Y")), Sock(b, output_socket(sep, "X")), 0.0)
 
 
 def mix(a, c, t) -> Value:

@@ -17,7 +17,26 @@ Each function is one formula of :mod:`node_groups.expr`: the Geometry Nodes sea 
 
 from __future__ import annotations
 
-from .expr import absolute, ceil, clamp, exp2, floor, greater, log2, maximum, minimum, muladd, smoothstep, sqrt
+import numpy as np
+
+from .expr import (
+    absolute,
+    ceil,
+    clamp,
+    combine,
+    exp2,
+    floor,
+    greater,
+    log2,
+    maximum,
+    minimum,
+    muladd,
+    smoothstep,
+    splat,
+    sqrt,
+    swap_xy,
+    vmuladd,
+)
 
 EARTH_RADIUS = 6_371_000.0  # metres, the mean radius (IUGG)
 MIN_HEIGHT = 1.5  # metres: a camera nearer the water is treated as this high
@@ -91,8 +110,18 @@ def strips(n, first, ox, oy):
     return bottom, top, left, right
 
 
+def side_normals(lo_x, lo_y, hi_x, hi_y):
+    """Inward normals, in the camera's own space (it looks down -z), of the four side planes of a
+    perspective view whose frame spans the tangents x / -z from lo_x to hi_x and y / -z from lo_y
+    to hi_y (the lens, the sensor fit, the render's aspect and the shift): a point p is in view
+    when n . p >= 0 for all four. Not of unit length. Behind the camera no point passes both of a
+    pair (x >= -lo_x z and x <= -hi_x z with z > 0), so the four also cut the sea behind it."""
+    return ((1.0, 0.0, lo_x), (-1.0, 0.0, -hi_x), (0.0, 1.0, lo_y), (0.0, -1.0, -hi_y))
+
+
 def behind_margin(spacing, n, reach, forward_z):
-    """How far behind the camera's image plane a level keeps its sea, metres: two cells' diagonal
+    """How far behind the camera's image plane (or a side plane of its view, of unit normal with
+    this z) a level keeps its sea, metres: two cells' diagonal
     (a triangle that straddles the plane, and the morph moves a vertex by up to a cell), the
     waves' ``reach`` (how far they can move a point), and the earth's curve, which lowers a far
     point into the view of a camera looking down: at most (n + 1)^2 s^2 / R on a level whose
@@ -104,7 +133,8 @@ def behind_margin(spacing, n, reach, forward_z):
 def behind_limit(forward, camera, spacing, margin):
     """The image plane's half-plane on a level, in the level's lattice steps from its centre: a
     sea point (i, j) at the water's rest height is in front of the plane less ``margin`` when
-    fx i + fy j >= this. ``forward`` is the camera's unit view direction, ``camera`` its position."""
+    fx i + fy j >= this. ``forward`` is the camera's unit view direction, ``camera`` its position.
+    The same holds for any plane through the camera given its unit normal (a side plane)."""
     fx, fy, fz = forward
     cx, cy, cz = camera
     ox = center_index(cx, spacing) * spacing - cx  # the level's centre from the camera, metres
@@ -113,30 +143,51 @@ def behind_limit(forward, camera, spacing, margin):
 
 
 CULL_EPS = 1e-6  # a view direction this near a lattice axis counts as along it
+CULL_FAR = 1e9  # lattice steps: beyond every level's points (a plane this far off keeps them all)
 
 
-def visible_span(f, rest, a0, a1):
-    """The lattice indices i of a0..a1 with f i >= rest, as (first, count): one side of a
-    half-line, or all, or none (count 0). A direction along an axis (f ~ 0) keeps all or none."""
-    g = f + greater(CULL_EPS, absolute(f)) * CULL_EPS
-    q = clamp(rest / g, a0 - 1.0, a1 + 1.0)
-    up = greater(g, 0.0)
-    first = up * maximum(a0, ceil(q)) + (1.0 - up) * a0
-    last = up * a1 + (1.0 - up) * minimum(a1, floor(q))
-    return first, maximum(last - first + 1.0, 0.0)
+def half_plane(fx, fy, limit, on):
+    """The half-plane fx i + fy j >= limit of a level's lattice, set up for clip_box: single values
+    per plane and level, as vectors whose x is about columns i and y about rows j. Where ``on`` is
+    0 the limit moves CULL_FAR below every point: the plane keeps them all, exactly. A direction
+    along an axis (f ~ 0) keeps all or none of the other."""
+    gx, gy = (f + greater(CULL_EPS, absolute(f)) * CULL_EPS for f in (fx, fy))
+    ux, uy = greater(gx, 0.0), greater(gy, 0.0)
+    return {
+        "f": combine(fx, fy, 0.0),
+        "g": combine(gx, gy, 1.0),
+        "limit": splat(limit - (1.0 - on) * CULL_FAR),
+        "up": combine(ux, uy, 0.0),
+        "down": combine(1.0 - ux, 1.0 - uy, 0.0),
+        "below": combine((ux - 1.0) * CULL_FAR, (uy - 1.0) * CULL_FAR, 0.0),
+        "above": combine(ux * CULL_FAR, uy * CULL_FAR, 0.0),
+    }
 
 
-def clip_strip(strip, fx, fy, limit, cull):
-    """A strip (x0, y0, columns, rows) cut to the bounding box of its lattice points in front of
-    the image plane (fx i + fy j >= limit, behind_limit); as it was where ``cull`` is 0. The box
-    of a rectangle and a half-plane is the product of the two spans, each taken over the whole
-    of the other side: the kept vertices are the strip's own, so what stays is unchanged."""
+def clip_box(lo, hi, plane):
+    """The box of lattice points lo..hi (vectors (i, j, 0), inclusive; empty where lo > hi) cut to
+    the bounding box of its points in half_plane ``plane``: a column i stays when some point of it
+    passes, fx i + max_j fy j >= limit, a row likewise (so each kept row and column reaches the
+    half-plane). One Vector Math node serves a column's test and a row's."""
+    reach = swap_xy(maximum(plane["f"] * lo, plane["f"] * hi))  # (max_j fy j, max_i fx i)
+    t = (plane["limit"] - reach) / plane["g"]  # the bound on i (on j): from below where f > 0
+    first = maximum(lo, vmuladd(ceil(t), plane["up"], plane["below"]))
+    last = minimum(hi, vmuladd(floor(t), plane["down"], plane["above"]))
+    return first, last
+
+
+def clip_strip(strip, planes):
+    """A strip (x0, y0, columns, rows) cut by each half_plane in turn to the bounding box of its
+    lattice points inside it. Each box keeps every point of the one before inside its plane, so
+    the last keeps every point inside all of them (conservative: not the tightest box of their
+    intersection). The kept vertices are the strip's own, so what stays is unchanged."""
     x0, y0, nx, ny = strip
-    a1, b1 = x0 + nx - 1.0, y0 + ny - 1.0
-    xi, nxi = visible_span(fx, limit - maximum(fy * y0, fy * b1), x0, a1)
-    yj, nyj = visible_span(fy, limit - maximum(fx * x0, fx * a1), y0, b1)
-    keep = 1.0 - cull
-    return (cull * xi + keep * x0, cull * yj + keep * y0, cull * nxi + keep * nx, cull * nyj + keep * ny)
+    lo = combine(x0, y0, 0.0)
+    hi = combine(x0 + nx - 1.0, y0 + ny - 1.0, 0.0)
+    for plane in planes:
+        lo, hi = clip_box(lo, hi, plane)
+    count = maximum(hi - lo + np.array((1.0, 1.0, 0.0)), np.zeros(3))
+    return lo, count
 
 
 def chebyshev(dx, dy):

@@ -10,12 +10,14 @@ with Blender alone. Needs bpy (only when called).
 
 from __future__ import annotations
 
+import numpy as np
+
 from . import expr, far_waves, lod, waves
 from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 12  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 13  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
@@ -31,6 +33,8 @@ VERSION = 12  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 #     the camera's image plane
 # 12: the far waves' pixel inputs for the shader (node_groups.far_waves): the pixel's stretch
 #     and footprint and the inverse local spacing
+# 13: Cull Sides: levels past the first keep only the bounding boxes of their strips inside the
+#     side planes of the camera's view (View Min, View Max) too
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -70,6 +74,11 @@ INPUTS = (
     ("Map Longest", "FLOAT", 1.0),  # its longest wave: the shortest the geometry holds
     ("Hull", "OBJECT", None),  # a closed mesh inside which the surface is removed (a dry hull)
     ("Cull Behind", "BOOL", True),  # seas made before it are set to False on load (migrate)
+    ("Cull Sides", "BOOL", True),  # with Cull Behind; seas made before it are set to False on load
+    # The camera's frame as tangents (x / -z, y / -z) of its corners, kept by camera_follow; here
+    # a 50 mm lens on a 36 mm sensor at 16:9.
+    ("View Min", "VECTOR", (-0.36, -0.2025, 0.0)),
+    ("View Max", "VECTOR", (0.36, 0.2025, 0.0)),
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
 
@@ -291,6 +300,19 @@ def _camera(b, gin, chop):
     b.link(look.outputs["Direction"], unit.inputs[0])
     fwd = b.node("ShaderNodeSeparateXYZ", depth=6)
     b.link(unit.outputs["Vector"], fwd.inputs["Vector"])
+    frame = []
+    for name in ("View Min", "View Max"):
+        sep = b.node("ShaderNodeSeparateXYZ", depth=2)
+        b.link(gin.outputs[name], sep.inputs["Vector"])
+        frame += [S(b, sep.outputs["X"]), S(b, sep.outputs["Y"])]
+    sides = []
+    for normal in lod.side_normals(*frame):
+        turn = b.node("FunctionNodeTransformDirection", depth=4)
+        b.link(info.outputs["Transform"], turn.inputs["Transform"])
+        b.link(expr.combine(*normal).socket, turn.inputs["Direction"])
+        side = b.node("ShaderNodeSeparateXYZ", depth=6)
+        b.link(expr.normalize(S(b, turn.outputs["Direction"], vector=True)).socket, side.inputs["Vector"])
+        sides.append(tuple(S(b, side.outputs[a]) for a in "XYZ"))
     amp = b.node("GeometryNodeInputNamedAttribute", depth=4, data_type="FLOAT")
     amp.inputs["Name"].default_value = "amplitude"
     total = b.node("GeometryNodeAttributeStatistic", depth=5, data_type="FLOAT", domain="POINT")
@@ -306,6 +328,8 @@ def _camera(b, gin, chop):
         "forward": tuple(S(b, fwd.outputs[a]) for a in "XYZ"),
         "reach": S(b, total.outputs["Sum"]) * (1.0 + chop),
         "cull": S(b, gin.outputs["Cull Behind"]),
+        "sides": sides,
+        "cull_sides": S(b, gin.outputs["Cull Sides"]),
     }
 
 
@@ -320,28 +344,37 @@ def _level_mesh(b, cam, level, s):
 
     With Cull Behind, a level past the first keeps only the box of each strip in front of the
     camera's image plane (lod.clip_strip): no view ray meets what it drops, and the first level
-    stays whole for what glossy things near the camera reflect."""
+    stays whole for what glossy things near the camera reflect. With Cull Sides too, each box is
+    then cut by the four side planes of the camera's view in turn (lod.side_normals): each cut
+    keeps every point of the box before it inside its plane, so the last box keeps every point
+    in view (conservative: not the tightest box of the frustum's footprint)."""
     S = expr.Sock
     n, levels = cam["n"], cam["levels"]
     first = greater(0.5, level)
     ox, oy = lod.hole_offset(cam["x"], s), lod.hole_offset(cam["y"], s)
     fx, fy, fz = cam["forward"]
-    margin = lod.behind_margin(s, n, cam["reach"], fz)
-    limit = lod.behind_limit(cam["forward"], (cam["x"], cam["y"], cam["z"]), s, margin)
+    camera = (cam["x"], cam["y"], cam["z"])
+    limit = lod.behind_limit(cam["forward"], camera, s, lod.behind_margin(s, n, cam["reach"], fz))
     cull = cam["cull"] * (1.0 - first)
+    planes = [lod.half_plane(fx, fy, limit, cull)]
+    for sx, sy, sz in cam["sides"]:
+        side_limit = lod.behind_limit((sx, sy, sz), camera, s, lod.behind_margin(s, n, cam["reach"], sz))
+        planes.append(lod.half_plane(sx, sy, side_limit, cull * cam["cull_sides"]))
     pieces = b.node("GeometryNodeJoinGeometry", depth=31)
     for strip in lod.strips(n, first, ox, oy):
-        x0, y0, nx, ny = lod.clip_strip(strip, fx, fy, limit, cull)
+        lo, count = lod.clip_strip(strip, planes)
+        size = count - np.array((1.0, 1.0, 0.0))
+        counts = b.node("ShaderNodeSeparateXYZ", depth=27)
+        b.link(count.socket, counts.inputs["Vector"])
         grid = b.node("GeometryNodeMeshGrid", depth=28)
-        for axis, count in (("X", nx), ("Y", ny)):
-            b.link(count.socket, grid.inputs[f"Vertices {axis}"])
-            b.link((count - 1.0).socket, grid.inputs[f"Size {axis}"])
-        at = b.node("ShaderNodeCombineXYZ", depth=29)
-        b.link((x0 + 0.5 * (nx - 1.0)).socket, at.inputs["X"])
-        b.link((y0 + 0.5 * (ny - 1.0)).socket, at.inputs["Y"])
+        sizes = b.node("ShaderNodeSeparateXYZ", depth=27)
+        b.link(size.socket, sizes.inputs["Vector"])
+        for axis in ("X", "Y"):
+            b.link(counts.outputs[axis], grid.inputs[f"Vertices {axis}"])
+            b.link(sizes.outputs[axis], grid.inputs[f"Size {axis}"])
         move = b.node("GeometryNodeTransform", depth=30)
         b.link(grid.outputs["Mesh"], move.inputs["Geometry"])
-        b.link(at.outputs["Vector"], move.inputs["Translation"])
+        b.link(expr.vmuladd(size, np.full(3, 0.5), lo).socket, move.inputs["Translation"])
         b.link(move.outputs["Geometry"], pieces.inputs["Geometry"])
 
     pos = b.node("GeometryNodeInputPosition", depth=35)

@@ -111,6 +111,13 @@ SEA_SPECS = (
         "objects near the camera reflect the whole sea in Cycles",
     ),
     Spec(
+        "cull_sides",
+        bool,
+        True,
+        doc="Horizon sea, with cull_behind: build no far sea beside the camera's view either (about half "
+        "the vertices again); off, glossy objects near the camera reflect the sea beside the view in Cycles",
+    ),
+    Spec(
         "size",
         float,
         200.0,

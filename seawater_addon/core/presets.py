@@ -141,6 +141,7 @@ LAYOUT = (
     "extent",
     "detail",
     "cull_behind",
+    "cull_sides",
     "size",
     "resolution",
     "seed",

@@ -37,5 +37,6 @@ out = {
     "max_error": float(np.max(np.abs(np.array(sea_object.evaluated_positions(obj)) - np.array(want)))),
     "material_uses_group": shading.surface_node(obj.active_material).node_tree.name,
     "cull_behind": obj.seawater.cull_behind,
+    "cull_sides": obj.seawater.cull_sides,
 }
 print("RESULT " + json.dumps(out))

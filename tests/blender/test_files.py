@@ -76,6 +76,7 @@ def test_a_file_from_an_older_version_is_migrated_on_load(root, tmp_path, reliab
     assert res["max_error"] < 1e-6
     assert res["material_uses_group"] == node_groups.surface.NAME
     assert res["cull_behind"] is False  # a sea from before cull_behind keeps its whole levels
+    assert res["cull_sides"] is False  # and one from before cull_sides the sea beside its view
     reliability("files from an older version reopened and migrated", 1)
 
 

@@ -72,7 +72,7 @@ def test_levels_meet_with_no_crack(scene, camera, where):
     """Every edge with one face inside the sea (a level's rim, or the hole it fits in) coincides
     exactly with a one-face edge of the neighbouring level, end for end: no crack and no
     T-junction. Only the sea's outer rim is left unmatched, and the edges of what cull_behind
-    cut away behind the camera's image plane, and no edge has three faces."""
+    and cull_sides cut away outside the view, and no edge has three faces."""
     camera.location, rot, camera.data.lens = where
     camera.rotation_euler = Euler([math.radians(a) for a in rot])
     sea = horizon_sea(scene)
@@ -89,10 +89,13 @@ def test_levels_meet_with_no_crack(scene, camera, where):
     mid = 0.5 * (single[:, :2] + single[:, 2:]) - np.array(camera.location[:2])
     cheb = np.abs(mid).max(axis=1)
     layout = lod.layout(camera.location.z, 120.0, camera_follow.pixel_angle(scene, camera), 1.0)
-    ahead = _in_front(camera, np.column_stack([mid, np.full(len(mid), -camera.location.z)]))
-    near = cheb[ahead]
-    assert near.min() > 0.95 * layout.reach, f"an unmatched edge {near.min():.1f} m from the camera: a crack"
-    assert (count == 2).sum() > 4 * layout.n  # the seams were there to be matched
+    seen = _in_view(scene, camera, np.column_stack([mid + np.array(camera.location[:2]), np.zeros(len(mid))]))
+    near = cheb[seen]
+    assert (near > 0.95 * layout.reach).all(), f"an unmatched edge {near.min():.1f} m from the camera: a crack"
+    pairs = seg[count == 2].view(np.float32).reshape(-1, 4)
+    middle = 0.5 * (pairs[:, :2] + pairs[:, 2:])
+    matched = _in_view(scene, camera, np.column_stack([middle, np.zeros(len(middle))])).sum()
+    assert matched >= 5, matched  # the seams were there to be matched, in view (9 through 200 mm)
     assert len(co) <= 400_000
 
 
@@ -117,15 +120,66 @@ def test_the_sea_behind_the_camera_goes_and_all_in_front_stays(scene, camera, fu
     camera.location, rot, camera.data.lens = where
     camera.rotation_euler = Euler([math.radians(a) for a in rot])
     whole = read_evaluated(horizon_sea(scene, cull_behind=False), positions)
-    culled = read_evaluated(horizon_sea(scene), positions)
+    culled = read_evaluated(horizon_sea(scene, cull_sides=False), positions)
     assert kept[0] * len(whole) <= len(culled) <= kept[1] * len(whole)
     front = whole[_in_front(camera, whole - np.array(camera.location))]
-    key = lambda co: co.round(3).view(np.dtype((np.void, 12))).ravel()  # noqa: E731
-    assert np.isin(key(front), key(culled)).all()
+    assert np.isin(_key(front), _key(culled)).all()
+
+
+def _key(co):
+    return co.round(3).view(np.dtype((np.void, 12))).ravel()
+
+
+def _in_view(scene, camera, co):
+    """Which points (rows of xyz, world space) Blender's own projection of the camera puts inside
+    the frame: its projection matrix, with the lens, sensor fit, aspect and shift."""
+    r = scene.render
+    project = (
+        camera.calc_matrix_camera(
+            bpy.context.evaluated_depsgraph_get(),
+            x=r.resolution_x,
+            y=r.resolution_y,
+            scale_x=r.pixel_aspect_x,
+            scale_y=r.pixel_aspect_y,
+        )
+        @ camera.matrix_world.inverted()
+    )
+    clip = np.column_stack([co, np.ones(len(co))]) @ np.array(project).T
+    w = clip[:, 3]
+    ndc = clip[:, :2] / np.where(w > 0, w, 1.0)[:, None]
+    return (w > 0) & (np.abs(ndc) <= 1.0).all(axis=1)
+
+
+@pytest.mark.parametrize(
+    "where, size, kept",
+    [
+        (((50.0, -20.0, 2.0), (88.0, 0.0, 40.0), 50.0, (0.0, 0.0)), (1920, 1080), (0.35, 0.55)),
+        (((-3000.0, 700.0, 30.0), (60.0, 25.0, 200.0), 10.0, (0.0, 0.0)), (1920, 1080), (0.6, 0.85)),
+        (((400.0, 400.0, 300.0), (70.0, 0.0, -30.0), 200.0, (0.0, 0.0)), (1920, 1080), (0.1, 0.35)),
+        (((0.0, 0.0, 5.0), (85.0, -10.0, 120.0), 35.0, (0.2, -0.1)), (1080, 1920), (0.28, 0.5)),
+    ],
+)
+def test_the_sea_beside_the_view_goes_and_all_in_view_stays(scene, camera, full_hd, where, size, kept):
+    """cull_sides: every vertex of the whole sea (as displaced) that Blender's projection of the
+    camera puts in the frame is a vertex of the culled sea, at the same place, for level, rolled
+    and pitched, wide, telephoto, portrait and shifted views; the kept share is of the sea
+    cull_behind alone keeps."""
+    camera.location, rot, camera.data.lens, (camera.data.shift_x, camera.data.shift_y) = where
+    camera.rotation_euler = Euler([math.radians(a) for a in rot])
+    scene.render.resolution_x, scene.render.resolution_y = size
+    whole = read_evaluated(horizon_sea(scene, cull_behind=False), positions)
+    behind = read_evaluated(horizon_sea(scene, cull_sides=False), positions)
+    culled = read_evaluated(horizon_sea(scene), positions)
+    assert kept[0] * len(behind) <= len(culled) <= kept[1] * len(behind)
+    seen = whole[_in_view(scene, camera, whole)]
+    assert len(seen) > 300
+    assert np.isin(_key(seen), _key(culled)).all()
 
 
 def test_a_panoramic_camera_keeps_the_sea_behind_it(scene, camera, full_hd):
-    """A panoramic camera sees all around: cull_behind leaves it the whole levels."""
+    """A panoramic camera sees all around: cull_behind leaves it the whole levels. An orthographic
+    one, a lens that is animated and a scene camera switched by markers keep the sea beside the
+    view (cull_sides is for a frame that stays as it was read)."""
     camera.location, camera.rotation_euler = (0.0, 0.0, 2.0), Euler((math.radians(88.0), 0.0, 0.0))
     whole = read_evaluated(horizon_sea(scene, cull_behind=False), positions)
     camera.data.type = "PANO"
@@ -133,7 +187,27 @@ def test_a_panoramic_camera_keeps_the_sea_behind_it(scene, camera, full_hd):
     assert len(read_evaluated(sea, positions)) == len(whole)
     camera.data.type = "PERSP"
     derive.on_depsgraph_update(scene, None)
-    assert len(read_evaluated(sea, positions)) < 0.8 * len(whole)
+    assert len(read_evaluated(sea, positions)) < 0.5 * len(whole)
+    behind = read_evaluated(horizon_sea(scene, cull_sides=False), positions)
+    assert len(read_evaluated(sea, positions)) < 0.8 * len(behind)
+    # An orthographic camera's side planes are not through it: it keeps the sea beside its view.
+    camera.data.type = "ORTHO"
+    derive.on_depsgraph_update(scene, None)
+    assert len(read_evaluated(sea, positions)) == len(behind)
+    # Nor does a camera whose lens is animated: its frame is read once, not per frame.
+    camera.data.type = "PERSP"
+    camera.data.keyframe_insert("lens", frame=1)
+    derive.on_depsgraph_update(scene, None)
+    assert len(read_evaluated(sea, positions)) == len(behind)
+    camera.data.animation_data_clear()
+    # Nor a scene camera that markers switch.
+    marker = scene.timeline_markers.new("cut", frame=10)
+    marker.camera = camera
+    derive.on_depsgraph_update(scene, None)
+    assert len(read_evaluated(sea, positions)) == len(behind)
+    scene.timeline_markers.remove(marker)
+    derive.on_depsgraph_update(scene, None)
+    assert len(read_evaluated(sea, positions)) < 0.8 * len(behind)
 
 
 def test_a_world_point_keeps_its_height_while_the_camera_moves(scene, camera):

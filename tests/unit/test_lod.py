@@ -184,17 +184,23 @@ def _strip_points(strips):
     }
 
 
+def _clip(strip, fx, fy, limit, on=1.0):
+    """lod.clip_strip with one half-plane, as (x0, y0, columns, rows)."""
+    lo, count = L.clip_strip(strip, [L.half_plane(fx, fy, np.float64(limit), on)])
+    return (lo[0], lo[1], count[0], count[1])
+
+
 def test_a_level_looking_along_y_keeps_its_front_half():
     """Hand-derived: a level camera at a level's centre looking along +y, no margin, keeps the
     rows j >= 0 of the left and right strips, the whole top strip and none of the bottom one."""
     n = 8.0
     strips = L.strips(n, 0.0, 0.0, 0.0)
-    clipped = [L.clip_strip(st, 0.0, 1.0, 0.0, 1.0) for st in strips]
+    clipped = [_clip(st, 0.0, 1.0, 0.0) for st in strips]
     bottom, top, left, right = clipped
     assert bottom[3] == 0 or bottom[2] == 0
     assert top == strips[1]
     assert left == (-8.0, 0.0, 5.0, 5.0) and right == (4.0, 0.0, 5.0, 5.0)
-    assert [L.clip_strip(st, 0.0, 1.0, 0.0, 0.0) for st in strips] == list(strips)  # cull off
+    assert [_clip(st, 0.0, 1.0, 0.0, 0.0) for st in strips] == list(strips)  # cull off
 
 
 def test_a_clipped_level_keeps_every_point_in_front_of_the_image_plane():
@@ -216,11 +222,11 @@ def test_a_clipped_level_keeps_every_point_in_front_of_the_image_plane():
         ox, oy = rng.integers(-1, 2, 2).astype(float)
         limit = float(rng.uniform(-20.0, 20.0))
         strips = L.strips(n, 0.0, ox, oy)
-        kept = _strip_points([L.clip_strip(st, f[0], f[1], np.float64(limit), 1.0) for st in strips])
+        kept = _strip_points([_clip(st, f[0], f[1], limit) for st in strips])
         whole = _strip_points(strips)
         front = {(i, j) for i, j in whole if f[0] * i + f[1] * j >= limit}
         assert front <= kept <= whole
-        for x0, y0, nx, ny in (L.clip_strip(st, f[0], f[1], np.float64(limit), 1.0) for st in strips):
+        for x0, y0, nx, ny in (_clip(st, f[0], f[1], limit) for st in strips):
             if nx > 0 and ny > 0:  # tight: each kept row and column reaches the half-plane
                 box = [(x0 + i, y0 + j) for i in range(int(nx)) for j in range(int(ny))]
                 assert {i for i, _ in box if (i, _) in front} == {x0 + i for i in range(int(nx))}
@@ -228,7 +234,7 @@ def test_a_clipped_level_keeps_every_point_in_front_of_the_image_plane():
     whole = _strip_points(L.strips(n, 0.0, 0.0, 0.0))
     for yaw in np.linspace(0.0, 2.0 * math.pi, 37):  # a level camera at the level's centre, any yaw
         fx, fy = math.cos(yaw), math.sin(yaw)
-        kept = _strip_points([L.clip_strip(st, fx, fy, np.float64(0.0), 1.0) for st in L.strips(n, 0.0, 0.0, 0.0)])
+        kept = _strip_points([_clip(st, fx, fy, 0.0) for st in L.strips(n, 0.0, 0.0, 0.0)])
         dropped.append(1.0 - len(kept) / len(whole))
     assert 0.35 < min(dropped) and max(dropped) < 0.55
 
@@ -242,3 +248,66 @@ def test_the_margin_behind_the_camera_by_hand():
     # The limit in lattice steps: a camera 10 m up looking straight down at a level centred under
     # it keeps every point with 0 i + 0 j >= (-1 x 10 - margin) / s, all of them.
     assert L.behind_limit((0.0, 0.0, -1.0), (0.0, 0.0, 10.0), s, 5.0) == pytest.approx(-0.15)
+
+
+def test_the_side_planes_pass_through_the_frame_s_edges():
+    """Hand-derived: each side normal is square to the two corner rays of its edge and points in
+    (positive on the other two corners); a shifted frame (left 0.1, right 0.5) too."""
+    for lo, hi in (((-0.36, -0.2025), (0.36, 0.2025)), ((0.1, -0.3), (0.5, 0.05))):
+        (l, b), (r, t) = lo, hi
+        corners = {"lb": (l, b, -1.0), "rb": (r, b, -1.0), "lt": (l, t, -1.0), "rt": (r, t, -1.0)}
+        edges = (("lb", "lt"), ("rb", "rt"), ("lb", "rb"), ("lt", "rt"))  # left, right, bottom, top
+        for normal, edge in zip(L.side_normals(l, b, r, t), edges, strict=True):
+            for name, ray in corners.items():
+                d = float(np.dot(normal, ray))
+                assert d == pytest.approx(0.0, abs=1e-12) if name in edge else d > 0.0
+
+
+def _rotation(pitch, roll, yaw):
+    """A camera's rotation (Blender's XYZ Euler: about x, then y, then z), camera to world."""
+    cx, sx, cy, sy, cz, sz = (f(a) for a in (pitch, roll, yaw) for f in (math.cos, math.sin))
+    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def test_a_level_cut_to_the_view_keeps_every_point_the_camera_sees():
+    """Random cameras (height, pitch, roll, yaw, lens, shift) over a level: the strips cut by the
+    image plane and the four side planes (with the sea's margins) keep every lattice point whose
+    ray falls inside the frame, found by projecting each point into the camera. A 50 mm lens
+    at 16:9 looking at the horizon keeps under a third of a far level."""
+    rng = np.random.default_rng(5)
+    n, s = 16.0, 10.0
+    kept_share = []
+    for trial in range(200):
+        level_view = trial < 40
+        pitch = math.radians(90.0 if level_view else rng.uniform(0.0, 180.0))
+        rot = _rotation(pitch, 0.0 if level_view else rng.uniform(-1.0, 1.0), rng.uniform(0.0, 2.0 * math.pi))
+        cam = np.array([*rng.uniform(-50.0, 50.0, 2), rng.uniform(2.0, 300.0)])
+        half = 0.36 if level_view else rng.uniform(0.05, 1.2)  # 200 mm to 10 mm on 36 mm
+        shift = np.zeros(2) if level_view else rng.uniform(-0.3, 0.3, 2)
+        lo, hi = (-half + shift[0], -half * 0.5625 + shift[1]), (half + shift[0], half * 0.5625 + shift[1])
+        forward = rot @ np.array([0.0, 0.0, -1.0])
+        normals = [forward] + [rot @ np.array(v) / np.linalg.norm(v) for v in L.side_normals(*lo, *hi)]
+        planes = [
+            L.half_plane(f[0], f[1], L.behind_limit(f, cam, s, L.behind_margin(s, n, 0.0, f[2])), 1.0) for f in normals
+        ]
+        ox, oy = (float(L.hole_offset(np.float64(c), s)) for c in cam[:2])
+        strips = L.strips(n, 0.0, ox, oy)
+        kept = set()
+        for strip in strips:
+            first, count = L.clip_strip(strip, planes)
+            kept |= _strip_points([(first[0], first[1], count[0], count[1])])
+        whole = np.array(sorted(_strip_points(strips)), float)
+        centre = np.array([L.center_index(np.float64(c), s) * s for c in cam[:2]])
+        world = np.column_stack([centre + whole * s, np.zeros(len(whole))])
+        q = (world - cam) @ rot  # camera space: rot's transpose applied to each point
+        depth = -q[:, 2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u, v = q[:, 0] / depth, q[:, 1] / depth
+        seen = (depth > 0) & (u >= lo[0]) & (u <= hi[0]) & (v >= lo[1]) & (v <= hi[1])
+        assert {tuple(p) for p in whole[seen]} <= kept
+        if level_view:
+            kept_share.append(len(kept) / len(whole))
+    assert max(kept_share) < 0.34

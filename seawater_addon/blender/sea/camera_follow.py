@@ -12,6 +12,8 @@ from . import sea_object
 
 # A 50 mm lens on a 36 mm sensor at 1920 pixels: the pixel angle when there is no camera.
 DEFAULT_PIXEL_ANGLE = 2.0 * 18.0 / 50.0 / 1920.0
+# The same lens's frame at 16:9 as tangents (lower left, upper right): the view when there is none.
+DEFAULT_VIEW = ((-0.36, -0.2025), (0.36, 0.2025))
 # Blender's clip ends: the startup camera's and a new camera's. add_sea moves only these.
 BLENDER_CLIP_ENDS = (100.0, 1000.0)
 
@@ -28,10 +30,32 @@ def pixel_angle(scene, camera) -> float:
     return lod.pixel_angle(camera.data.angle, r.resolution_x, r.resolution_y, r.resolution_percentage)
 
 
+def view_tangents(scene, camera):
+    """The camera's frame as tangents, ((x, y) of its lower left, (x, y) of its upper right corner)
+    over the corners' distance in front of it: the lens, sensor fit, render aspect and shift."""
+    if camera is None or camera.type != "CAMERA" or camera.data.type != "PERSP":
+        return DEFAULT_VIEW
+    corners = camera.data.view_frame(scene=scene)
+    xs = [v.x / -v.z for v in corners]
+    ys = [v.y / -v.z for v in corners]
+    return (min(xs), min(ys)), (max(xs), max(ys))
+
+
+def _set_if_changed(obj, mod, name, value, same):
+    ident = node_groups.groups.socket_identifier(mod.node_group, name)
+    old = compat.modifier_input(mod, ident)
+    if old is not None and same(old, value):
+        return False
+    compat.set_modifier_input(mod, ident, value)
+    obj.update_tag()
+    return True
+
+
 def update_inputs(obj, scene):
     """Set the camera inputs of the sea's modifier; True when anything changed."""
     s = obj.seawater
-    angle = pixel_angle(scene, followed_camera(obj, scene))
+    camera = followed_camera(obj, scene)
+    angle = pixel_angle(scene, camera)
     mod = sea_object.sea_modifier(obj)
     ident = node_groups.groups.socket_identifier(mod.node_group, "Pixel Angle")
     old = compat.modifier_input(mod, ident)
@@ -41,13 +65,31 @@ def update_inputs(obj, scene):
     if changed:
         sea_object.set_camera_inputs(obj, s.camera, angle)
     # A panoramic camera sees behind itself: it gets the whole levels, whatever cull_behind says.
-    cull_ident = node_groups.groups.socket_identifier(mod.node_group, "Cull Behind")
-    cull = s.cull_behind and not panoramic(followed_camera(obj, scene))
-    if compat.modifier_input(mod, cull_ident) != cull:
-        compat.set_modifier_input(mod, cull_ident, cull)
-        obj.update_tag()
-        changed = True
+    cull = s.cull_behind and not panoramic(camera)
+    changed |= _set_if_changed(obj, mod, "Cull Behind", cull, lambda a, b: a == b)
+    # The side planes go through the camera: a perspective view's only (an orthographic one's
+    # are parallel to its view; it keeps the sea beside it). The frame is an input, not read per
+    # frame: a camera whose lens, sensor or shift is animated, or a scene camera that markers
+    # switch, keeps the sea beside its view too.
+    switched = s.camera is None and any(m.camera is not None for m in scene.timeline_markers)
+    sides = cull and s.cull_sides and not (_orthographic(camera) or _view_animated(camera) or switched)
+    changed |= _set_if_changed(obj, mod, "Cull Sides", sides, lambda a, b: a == b)
+    for name, (x, y) in zip(("View Min", "View Max"), view_tangents(scene, camera), strict=True):
+        changed |= _set_if_changed(obj, mod, name, (x, y, 0.0), _same_tangents)
     return changed
+
+
+def _same_tangents(old, new):
+    return all(abs(a - b) <= lod.PIXEL_ANGLE_TOLERANCE * (1.0 + abs(b)) for a, b in zip(old, new, strict=True))
+
+
+def _view_animated(camera) -> bool:
+    anim = camera.data.animation_data if camera is not None and camera.type == "CAMERA" else None
+    return anim is not None and (anim.action is not None or len(anim.drivers) > 0)
+
+
+def _orthographic(camera) -> bool:
+    return camera is not None and camera.type == "CAMERA" and camera.data.type == "ORTHO"
 
 
 def panoramic(camera) -> bool:

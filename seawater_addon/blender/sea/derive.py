@@ -25,7 +25,8 @@ def update_sea(obj, scene=None) -> bool:
     """Re-derive the sea from its settings: the wave table and modifier inputs, the material's
     detail map, its tiling and scroll and the foam patches, and the Fast playback preview. A
     bad combination is kept as ``seawater.error`` (shown in the panel) and returns False."""
-    scene = scene or _scene_of(obj)
+    if scene is None or scene not in obj.users_scene:  # a script's context scene may be another one
+        scene = _scene_of(obj)
     s = obj.seawater
     try:
         params = sea_object.params_of(obj)
@@ -59,7 +60,7 @@ def on_load(_filepath=None):
     # the failure is reported on stderr, the file stays as it was saved.
     try:
         patches, manual_foam = migrate.seas_before_extent(), migrate.seas_before_foam_auto()
-        whole = migrate.seas_before_cull()
+        whole, sides = migrate.seas_before_cull(), migrate.seas_before_side_cull()
         old_floats = floating.floats_before_waves()
         if migrate.migrate():
             for obj in patches:
@@ -68,6 +69,8 @@ def on_load(_filepath=None):
                 sea_object.set_manual_foam(obj)
             for obj in whole:
                 sea_object.set_whole_levels(obj)
+            for obj in sides:
+                sea_object.set_sides_kept(obj)
             for obj in bpy.data.objects:
                 if sea_object.is_sea(obj):
                     update_sea(obj)

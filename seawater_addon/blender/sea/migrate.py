@@ -85,6 +85,12 @@ def seas_before_cull():
     return seas_before(11)
 
 
+def seas_before_side_cull():
+    """Seas saved before a horizon sea could leave out the sea beside the camera's view (sea group
+    version < 13): they keep it, so their renders stay as they were."""
+    return seas_before(13)
+
+
 def seas_before_foam_auto():
     """Seas saved before the foam threshold could be automatic (sea group version < 6): they keep
     the threshold they were saved with."""

@@ -37,6 +37,7 @@ _INPUTS = {
     "Foam History": "foam_history",
     "Detail": "detail",
     "Cull Behind": "cull_behind",
+    "Cull Sides": "cull_sides",
     "Min Wavelength": "min_wavelength",
 }
 
@@ -190,6 +191,11 @@ def set_extent(obj, extent):
 def set_whole_levels(obj):
     """A sea saved before cull_behind keeps its sea behind the camera."""
     _set_quietly(obj, cull_behind=False)
+
+
+def set_sides_kept(obj):
+    """A sea saved before cull_sides keeps its sea beside the camera's view."""
+    _set_quietly(obj, cull_sides=False)
 
 
 def set_manual_foam(obj):
