@@ -52,7 +52,9 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
         layout.prop(s, "playback")
         notes = _automatic_notes(context.active_object)
         for spec in SEA_SPECS:
-            layout.prop(s, spec.name)
+            row = layout.row()
+            row.active = spec.name != "cull_sides" or s.cull_behind  # it cuts only with Cull Behind
+            row.prop(s, spec.name)
             for note, icon in notes.get(spec.name, ()):
                 layout.label(text=note, icon=icon)
             if spec.name == "extent" and s.extent == "HORIZON":
