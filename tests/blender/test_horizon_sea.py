@@ -68,7 +68,7 @@ CAMERAS = [  # location, rotation (degrees), lens
 
 
 @pytest.mark.parametrize("where", CAMERAS[1:])
-def test_levels_meet_with_no_crack(scene, camera, where):
+def test_levels_meet_with_no_crack(scene, camera, full_hd, where):
     """Every edge with one face inside the sea (a level's rim, or the hole it fits in) coincides
     exactly with a one-face edge of the neighbouring level, end for end: no crack and no
     T-junction. Only the sea's outer rim is left unmatched, and the edges of what cull_behind
