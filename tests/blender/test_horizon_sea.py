@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 from mathutils import Euler, Vector
 
+from seawater_addon.blender import compat
 from seawater_addon.blender.sea import camera_follow, derive, sea_object
+from seawater_addon.node_library import node_groups
 from seawater_addon.core import lod
 from seawater_addon.core.params import SeaParams
 
@@ -376,3 +378,26 @@ def test_a_scene_file_sea_is_sized_for_its_render(root):
         assert sea_object.compat.modifier_input(mod, ident) == pytest.approx(want, rel=1e-3)
     finally:
         bpy.data.scenes.remove(scene)
+
+
+def test_an_edit_takes_the_view_of_the_sea_s_own_scene(scene, camera, full_hd):
+    """A script's context scene may be another: editing a sea in its own scene gives it that
+    scene's camera frame (a 35 mm lens: tangent 18/35 = 0.514), not the context scene's."""
+    camera.data.lens = 50.0  # the context scene's camera: tangent 0.36
+    other = bpy.data.scenes.new("Other Sea Scene")
+    try:
+        data = bpy.data.cameras.new("Other Camera")
+        data.lens = 35.0
+        cam = bpy.data.objects.new("Other Camera", data)
+        other.collection.objects.link(cam)
+        other.camera = cam
+        other.render.resolution_x, other.render.resolution_y = 1920, 1080
+        sea = sea_object.create_sea(other.collection, SeaParams(waves=4))
+        sea.seawater.cull_sides = True  # the update callback, with the context scene
+        mod = sea_object.sea_modifier(sea)
+        ident = node_groups.groups.socket_identifier(mod.node_group, "View Max")
+        assert compat.modifier_input(mod, ident)[0] == pytest.approx(18.0 / 35.0, rel=1e-4)
+    finally:
+        for obj in list(other.collection.objects):
+            bpy.data.objects.remove(obj)
+        bpy.data.scenes.remove(other)
