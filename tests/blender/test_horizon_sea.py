@@ -9,9 +9,9 @@ from mathutils import Euler, Vector
 
 from seawater_addon.blender import compat
 from seawater_addon.blender.sea import camera_follow, derive, sea_object
-from seawater_addon.node_library import node_groups
 from seawater_addon.core import lod
 from seawater_addon.core.params import SeaParams
+from seawater_addon.node_library import node_groups
 
 
 @pytest.fixture
