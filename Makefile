@@ -47,7 +47,7 @@ LINT       := .venv-lint
 LINT_STAMP := $(LINT)/.requirements-installed
 STUBS      := fake-bpy-module-4-5==20260730 fake-bpy-module-5-0==20260730 fake-bpy-module-5-2==20260730
 
-.PHONY: print-python venv render test test-fast test-matrix pytest lint extension validate bench figures reliability sea-states clean
+.PHONY: print-python venv render test test-fast test-matrix pytest pytest-older lint extension validate bench figures reliability sea-states clean
 
 venv: $(STAMP)
 
@@ -72,9 +72,15 @@ print-python:
 pytest: $(STAMP)
 	$(PY) -m pytest tests
 
-## The static checks once, then the suite on every supported Blender.
+## The suite on an older Blender (BLENDER=5.0 or 4.5): all but the orchestration tests, which
+## test our own process handling and take 6 of its 16 minutes (pytest.ini).
+pytest-older: $(STAMP)
+	$(PY) -m pytest tests -m "not orchestration"
+
+## The static checks once, the suite on 5.2 and the older Blenders' suite on each of them (as CI).
 test-matrix: lint
-	@for b in $(BLENDERS); do echo "== Blender $$b"; $(MAKE) --no-print-directory pytest BLENDER=$$b || exit 1; done
+	@echo "== Blender 5.2"; $(MAKE) --no-print-directory pytest BLENDER=5.2 || exit 1
+	@for b in $(filter-out 5.2,$(BLENDERS)); do echo "== Blender $$b"; $(MAKE) --no-print-directory pytest-older BLENDER=$$b || exit 1; done
 
 ## Only the pure-numpy tests (milliseconds each).
 test-fast: $(STAMP)

@@ -12,7 +12,7 @@ import pytest
 from seawater_addon import cli
 from seawater_addon.blender.look import images
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.orchestration]
 
 TINY = '[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "CYCLES"\nresolution = [96, 54]\nsamples = {samples}\n'
 

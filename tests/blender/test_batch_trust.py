@@ -11,7 +11,7 @@ from seawater_addon.blender.look import images
 from seawater_addon.core import manifest
 from seawater_addon.core.frames import frames_bytes
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.orchestration]
 
 TINY = '[sea]\nresolution = 32\nwaves = 8\n[render]\nengine = "cycles"\nresolution = [64, 36]\nsamples = 4\n'
 

@@ -16,7 +16,7 @@ from check_scripts import ROOT, run_cli
 from seawater_addon.blender.look import images
 from seawater_addon.core import manifest
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.orchestration]
 
 BUNDLE = ROOT / "seawater_addon" / "farm" / "openjd"
 OPENJD = Path(sys.executable).parent / "openjd"
