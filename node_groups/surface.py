@@ -27,7 +27,7 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 12  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 13  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
@@ -39,6 +39,8 @@ VERSION = 12  # 5: Shader Through Volume and Volume outputs (Cycles depth colour
 # 11: the view from under the water: Snell's window, total internal reflection, the view ray's absorption
 # 12: Far Slope, the slope (dH/dx, dH/dy, 0) of the waves a horizon sea's geometry fades out
 #     (node_groups.far_waves), tilts the shading normal
+# 13: Shader Sky Below and Sky Weight: EEVEE's view of the sky through Snell's window, looked up
+#     along the bent ray by the material (look/sky_below.py) instead of refracted unbent
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -83,6 +85,10 @@ OUTPUTS = (
     ("Volume", "SHADER"),
     ("Debug", "SHADER"),
     *PASSES,
+    # EEVEE from under the water: Shader without the refraction closure there, and the weight of
+    # the sky radiance the material adds in its place, looked up along T (look/sky_below.py).
+    ("Shader Sky Below", "SHADER"),
+    ("Sky Weight", "VECTOR"),
 )
 
 
@@ -188,11 +194,12 @@ def _build(tree):
     foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=1.0, Normal=N_geo)
     b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
 
-    def surface_shader(refraction_color, under, floor_plane=False):
+    def surface_shader(refraction_color, under, floor_plane=False, sky_below=False):
         """foam_mix(refl F Glossy + (1 - refl F)(refraction + body) + highlight), seen from below
         where ``under`` is 1; with ``floor_plane`` the refraction is, where Floor Plane is 1, the
         known floor: a diffuse lobe facing up (lit by the sun and sky at the surface, as the floor
-        is through the water) of Floor Color times the water's transmittance."""
+        is through the water) of Floor Color times the water's transmittance. With ``sky_below``
+        there is no refraction from below: the material adds the sky there (Sky Weight)."""
         above = 1.0 - under
         deep = vmix(deep_above, splat(1.0) - seen, under)
         # Light scattered back by the water body: a Lambertian lobe whose albedo is the water
@@ -211,7 +218,8 @@ def _build(tree):
 
         refraction = _shader(b, "ShaderNodeBsdfRefraction", d, Roughness=0.0, IOR=ior, Normal=N)
         refraction.distribution = "SHARP" if "SHARP" in _enum(refraction, "distribution") else "GGX"
-        b.link(vmix(refraction_color, seen, under).socket, refraction.inputs["Color"])
+        color = scale(refraction_color, above) if sky_below else vmix(refraction_color, seen, under)
+        b.link(color.socket, refraction.inputs["Color"])
         through = refraction.outputs["BSDF"]
         if floor_plane:
             up = b.node("ShaderNodeCombineXYZ", depth=d - 1)  # a linked normal: an unlinked one is ignored
@@ -236,6 +244,9 @@ def _build(tree):
 
     at_surface = surface_shader(transmittance, below, floor_plane=True)
     through_volume = surface_shader(splat(1.0), below * camera_ray)
+    # EEVEE refracts a thin surface's rays unbent: from below it would show the sky 37-49 degrees
+    # from the zenith where the bent rays see 53-90 (docs/light-model.md).
+    sky_below = surface_shader(transmittance, below, floor_plane=True, sky_below=True)
 
     # The volume: absorption coefficient sigma_a = Density * (1 - Color) per channel.
     absorb = inp("Absorption", True)
@@ -275,6 +286,8 @@ def _build(tree):
     b.link(debug.outputs["Emission"], gout.inputs["Debug"])
     for (name, _kind), term in zip(PASSES, (F, D, G, spec, R, T), strict=True):
         b.link(term.socket, gout.inputs[name])
+    b.link(sky_below, gout.inputs["Shader Sky Below"])
+    b.link(scale(seen, below).socket, gout.inputs["Sky Weight"])
     return tree
 
 

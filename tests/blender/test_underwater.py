@@ -90,3 +90,79 @@ def test_eevee_and_cycles_agree_under_water(renders):
     display = {e: np.clip(renders[e][0], 0.0, 1.0) ** (1.0 / 2.2) for e in renders}
     measured = agreement.agreement(display["EEVEE"], display["CYCLES"])
     assert measured.within, measured
+
+
+def test_eevee_shows_a_physical_sky_bent_through_the_window_as_cycles_does(tmp_path):
+    """Snell's window maps the whole sky, 0-90 degrees from the zenith in the air, into 0-48.6
+    under the water. EEVEE refracts a thin surface's rays unbent, so it showed the sky 0-48.6
+    degrees from the zenith there: measured here, its ring at the window's edge was 0.52 where
+    Cycles' bent rays see the bright sky low over the horizon, 1.18. Per 8-degree ring of the
+    window (a flat sea, a physical sky without the sun's disc), the two agree within 0.015
+    (measured within 0.005) now that the material looks the sky up along the bent ray.
+    The window's edge is brighter than its centre in Cycles: the bent rays are real."""
+    spec = {
+        **SCENE,
+        "sun": {"elevation": 30.0, "azimuth": 0.0, "strength": 0.0},
+        "sky": {"type": "PHYSICAL", "strength": 0.3, "aerosol_density": 1.0},
+    }
+    rings = {}
+    for engine, samples in (("CYCLES", 16), ("EEVEE", 4)):
+        scene = scene_build.build_scene(
+            parse_scene({**spec, "render": {**SCENE["render"], "engine": engine, "samples": samples}})
+        )
+        session.make_current(scene)
+        path = tmp_path / f"{engine}.exr"
+        renderer.render_still(scene, path)
+        f = 0.5 / math.tan(scene.camera.data.angle / 2.0)
+        lum = images.read_image(path)[..., :3].mean(-1)
+        j, i = np.mgrid[0:SIZE, 0:SIZE]
+        angle = np.degrees(np.arctan(np.hypot((i + 0.5) / SIZE - 0.5, (j + 0.5) / SIZE - 0.5) / f))
+        rings[engine] = np.array([lum[(angle >= a) & (angle < a + 8.0)].mean() for a in range(0, 48, 8)])
+    print("Cycles", rings["CYCLES"].round(4), "EEVEE", rings["EEVEE"].round(4))
+    assert rings["CYCLES"][-1] > 1.3 * rings["CYCLES"][0]
+    np.testing.assert_allclose(rings["EEVEE"], rings["CYCLES"], atol=0.015)
+
+
+def test_an_added_sea_shows_the_scene_s_world_from_below_and_follows_its_edits(scene):
+    """Add Sea in a scene whose world is Blender's default (a grey Background): EEVEE's sky from
+    under the water is that grey, follows an edit of it, becomes a sky texture's copy when the
+    artist uses one, and goes (EEVEE's own refraction) for a world the material cannot copy."""
+    import bpy
+
+    from seawater_addon.blender import compat
+    from seawater_addon.blender.look import shading, sky_below
+
+    world = compat.new_world("Artist's world")
+    scene.world = world
+    bg = world.node_tree.nodes["Background"]
+    bg.inputs["Color"].default_value = (0.05, 0.05, 0.05, 1.0)
+    assert bpy.ops.seawater.add_sea(extent="PATCH", resolution=16, waves=4) == {"FINISHED"}
+    nt = bpy.context.active_object.active_material.node_tree
+
+    def shown():
+        bpy.context.view_layer.update()  # the depsgraph handler runs
+        sky = nt.nodes.get(sky_below.SKY)
+        eevee = nt.nodes[shading.OUTPUTS["EEVEE"]].inputs["Surface"].links[0].from_node.name
+        assert (eevee == sky_below.ADD) == (sky is not None)
+        return sky
+
+    assert tuple(shown().outputs["Color"].default_value) == pytest.approx((0.05, 0.05, 0.05, 1.0))
+    bg.inputs["Color"].default_value = (0.2, 0.3, 0.4, 1.0)
+    bg.inputs["Strength"].default_value = 2.0
+    assert tuple(shown().outputs["Color"].default_value) == pytest.approx((0.2, 0.3, 0.4, 1.0))
+    assert nt.nodes[sky_below.EMISSION].inputs["Strength"].default_value == 2.0
+    tex = world.node_tree.nodes.new("ShaderNodeTexSky")
+    tex.sun_elevation = 0.3
+    world.node_tree.links.new(tex.outputs["Color"], bg.inputs["Color"])
+    sky = shown()
+    assert sky.bl_idname == "ShaderNodeTexSky" and sky.sky_type == tex.sky_type
+    assert sky.sun_elevation == pytest.approx(0.3) and shading.input_socket(sky, "Vector").links  # along T
+    noise = world.node_tree.nodes.new("ShaderNodeTexNoise")  # not a sky the material copies
+    world.node_tree.links.new(noise.outputs["Color"], bg.inputs["Color"])
+    assert shown() is None
+    # Later edits that leave the sky as it is change nothing (each change recompiles EEVEE's shader).
+    link = nt.nodes[shading.OUTPUTS["EEVEE"]].inputs["Surface"].links[0].as_pointer()
+    noise.inputs["Scale"].default_value = 3.0
+    assert shown() is None
+    assert nt.nodes[shading.OUTPUTS["EEVEE"]].inputs["Surface"].links[0].as_pointer() == link
+    bpy.data.worlds.remove(world)

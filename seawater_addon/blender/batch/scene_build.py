@@ -13,7 +13,7 @@ from mathutils import Vector
 from ...core import hull_shape
 from ...core.scene_file import SceneSpec
 from .. import compat
-from ..look import floor, shading, sphere
+from ..look import floor, shading, sky_below, sphere
 from ..look.node_build import new_node
 from ..sea import camera_follow, caustics_floor, floating, sea_object, sun_link
 from . import render_setup
@@ -87,6 +87,8 @@ def _fill(scene, spec: SceneSpec):
             caustics_floor.attach(scene, floor_obj, sea, spec.floor["caustics_tile"], spec.floor["caustics_size"])
         if sea is not None:  # EEVEE shows this floor through the water without leaving the frame
             floor.show_floor(sea, floor_obj)
+    if sea is not None:  # EEVEE's view of this sky from under the water (then kept by derive)
+        sky_below.show_sky(sea.active_material, scene.world)
     if spec.sphere["enabled"]:
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
     if spec.boat["enabled"] and sea is not None:

@@ -25,6 +25,7 @@ GROUP_NODE = "SeaWater Surface"
 DETAIL_IMAGE = "SeaWater Detail Normals"
 # One output per engine: EEVEE absorbs at the surface, Cycles in a volume along the real path.
 OUTPUTS = {"EEVEE": "SeaWater Output EEVEE", "CYCLES": "SeaWater Output Cycles"}
+SKY_BELOW = "SeaWater Sky Below Add"  # EEVEE's sky from under the water (look/sky_below.py)
 
 # shading setting -> surface group input
 _SOCKETS = {
@@ -69,20 +70,25 @@ def set_debug(material, channel=None):
     """Show one term of the light model (a key of node_groups.surface.DEBUG) or the shader."""
     surface_node(material).inputs["Debug"].default_value = surface.DEBUG[channel] if channel else 0
     material["seawater_debug"] = channel or ""
-    _wire_outputs(material)
+    wire_outputs(material)
 
 
-def _wire_outputs(material):
-    """Feed each engine's output: the debug emission, or the shader (and in Cycles the volume)."""
+def wire_outputs(material):
+    """Feed each engine's output: the debug emission, or the shader (and in Cycles the volume).
+    EEVEE's is the sky from below's sum where the material has one (look/sky_below.py)."""
     nt = material.node_tree
     group = surface_node(material)
     debug = bool(material.get("seawater_debug"))
     volume = bool(material.get("seawater_volume", True))
+    sky_below = nt.nodes.get(SKY_BELOW)
     for engine, name in OUTPUTS.items():
         out = nt.nodes[name]
         through_volume = engine == "CYCLES" and volume and not debug
         shader = "Debug" if debug else "Shader Through Volume" if through_volume else "Shader"
-        _link(nt, group.outputs[shader], out.inputs["Surface"])
+        if engine == "EEVEE" and sky_below is not None and not debug:
+            _link(nt, sky_below.outputs["Shader"], out.inputs["Surface"])
+        else:
+            _link(nt, group.outputs[shader], out.inputs["Surface"])
         for link in list(out.inputs["Volume"].links):
             nt.links.remove(link)
         if through_volume:
@@ -101,7 +107,7 @@ def apply_shading(material, shading: dict, only=None):
         node.inputs[socket].default_value = v if isinstance(v, tuple) else float(v)
     if only is None or "volume" in only:
         material["seawater_volume"] = bool(shading["volume"])
-        _wire_outputs(material)
+        wire_outputs(material)
     lost = material.node_tree.nodes.get(LOST_SLOPE)  # a material made before it draws none
     if (only is None or "far_waves" in only) and not shading["far_waves"] and lost is not None:
         far_shading.remove(material, node, lost.outputs["Fac"])

@@ -13,7 +13,7 @@ import bpy
 from bpy.app.handlers import persistent
 
 from ...core.params import ParameterError
-from ..look import shading
+from ..look import shading, sky_below
 from . import camera_follow, fast_playback, floating, migrate, sea_object, sun_link
 
 
@@ -117,8 +117,8 @@ def _objects_to_check(scene, depsgraph):
 
 @persistent
 def on_depsgraph_update(scene, depsgraph=None):
-    """After any edit (rename, duplicate, delete, a new sun): the sun's link and the Fast
-    playback previews follow what the artist did."""
+    """After any edit (rename, duplicate, delete, a new sun, the world): the sun's link, the Fast
+    playback previews and EEVEE's sky from under the water follow what the artist did."""
     # A handler must not raise: a failure is reported on stderr.
     try:
         sun_link.check(scene)
@@ -126,6 +126,8 @@ def on_depsgraph_update(scene, depsgraph=None):
         objects = _objects_to_check(scene, depsgraph)
         for check in (fast_playback.sync, _follow_frame_rate, _follow_material_slots):
             check(scene, objects)
+        world_changed = depsgraph is None or depsgraph.id_type_updated("WORLD") or depsgraph.id_type_updated("SCENE")
+        sky_below.follow(scene, objects, world_changed)
     except Exception:  # noqa: BLE001  reported, not hidden
         print("seawater: could not bring the scene's seas up to date after an edit:", file=sys.stderr)
         traceback.print_exc()

@@ -1,0 +1,124 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""EEVEE's view of the sky from under the water, through Snell's window.
+
+The sea's EEVEE material is a thin interface (look/shading.py), and EEVEE refracts a thin
+surface's rays without bending them: from 3 m down it showed the sky 37-49 degrees from the
+zenith where the bent rays (and Cycles) see 53-90, and the window came out ~0.08 too dark. Where
+the world is one the material can copy (a Background of a constant colour or of a Sky Texture),
+the material looks the sky up itself along the bent ray T of Eq. 3 and adds it, weighted by the
+surface group's Sky Weight ((1 - F) and Beer-Lambert on the view ray's way up), in place of the
+refraction closure from below. Cycles keeps tracing real rays. What the window shows of objects
+above the water is then the sky alone in EEVEE (docs/light-model.md).
+"""
+
+from __future__ import annotations
+
+import bpy
+
+from . import shading
+from .node_build import new_node
+
+SKY = "SeaWater Sky Below"  # the copy of the world's sky, looked up along T
+ADD = shading.SKY_BELOW  # Shader Sky Below + the sky's emission: EEVEE's output reads it
+RADIANCE, EMISSION = SKY + " Radiance", SKY + " Emission"
+_NODES = (SKY, RADIANCE, EMISSION, ADD)
+# What a Sky Texture node has beyond every shader node: its model and its sun, copied as they are.
+_NODE_BASE = {p.identifier for p in bpy.types.ShaderNode.bl_rna.properties}
+
+
+def world_background(world):
+    """(colour or Sky Texture node, strength) of a world the material can copy, or None: its
+    World Output's surface is a Background whose strength is a constant and whose colour is a
+    constant or a Sky Texture with its default direction."""
+    nt = world.node_tree if world is not None else None
+    if nt is None:
+        return None
+    out = next((n for n in nt.nodes if n.bl_idname == "ShaderNodeOutputWorld" and n.is_active_output), None)
+    if out is None or not out.inputs["Surface"].links:
+        return None
+    bg = out.inputs["Surface"].links[0].from_node
+    if bg.bl_idname != "ShaderNodeBackground" or bg.inputs["Strength"].links:
+        return None
+    strength = bg.inputs["Strength"].default_value
+    color = bg.inputs["Color"]
+    if not color.links:
+        return tuple(color.default_value), strength
+    tex = color.links[0].from_node
+    # By identifier: 5.2 finds no input by name on a Sky Texture its tree has not yet updated.
+    if tex.bl_idname != "ShaderNodeTexSky" or shading.input_socket(tex, "Vector").links:
+        return None
+    return tex, strength
+
+
+def show_sky(material, world) -> bool:
+    """Let ``material`` (a sea material) show ``world``'s sky from under the water in EEVEE, looked
+    up along the bent ray; True where it does. Where the world is not one :func:`world_background`
+    can copy, the copy goes and EEVEE keeps its own refraction. Run again after the world changed
+    (:func:`follow`): it changes only what differs, so an unchanged world recompiles nothing."""
+    group = shading.surface_node(material)
+    if group is None or "Sky Weight" not in group.outputs:  # not a sea material, or one not yet migrated
+        return False
+    nt = material.node_tree
+    found = world_background(world)
+    sky = nt.nodes.get(SKY)
+    kind = None if found is None else "ShaderNodeRGB" if isinstance(found[0], tuple) else "ShaderNodeTexSky"
+    if (sky.bl_idname if sky is not None else None) != kind:
+        for name in _NODES:
+            if name in nt.nodes:
+                nt.nodes.remove(nt.nodes[name])
+        if kind is not None:
+            _build(nt, group, kind)
+        shading.wire_outputs(material)
+    if found is None:
+        return False
+    source, strength = found
+    sky = nt.nodes[SKY]
+    if isinstance(source, tuple):
+        _set(sky.outputs["Color"], "default_value", source)
+    else:
+        for prop in source.bl_rna.properties:
+            if prop.identifier not in _NODE_BASE and not prop.is_readonly:
+                _set(sky, prop.identifier, getattr(source, prop.identifier))
+    _set(nt.nodes[EMISSION].inputs["Strength"], "default_value", strength)
+    return True
+
+
+def follow(scene, objects, world_changed):
+    """After an edit: the seas in ``objects`` (all of the scene's when its world changed or was
+    swapped) show its world from under the water."""
+    for obj in scene.objects if world_changed else objects:
+        material = getattr(obj, "active_material", None)
+        if material is not None and shading.surface_node(material) is not None:
+            show_sky(material, scene.world)
+
+
+def _set(owner, attr, value):
+    """Set only a value that differs: every write tags the material, and EEVEE recompiles it."""
+    old = getattr(owner, attr)
+    same = tuple(old) == tuple(value) if hasattr(value, "__len__") and not isinstance(value, str) else old == value
+    if not same:
+        setattr(owner, attr, value)
+
+
+def _build(nt, group, kind):
+    """sky(T) x Sky Weight as emission, added to Shader Sky Below."""
+    sky = new_node(nt, kind)
+    sky.name = sky.label = SKY
+    sky.location = (700, -900)
+    if kind == "ShaderNodeTexSky":
+        nt.links.new(group.outputs["T"], shading.input_socket(sky, "Vector"))
+    radiance = new_node(nt, "ShaderNodeVectorMath")
+    radiance.operation = "MULTIPLY"
+    radiance.name = radiance.label = RADIANCE
+    radiance.location = (900, -900)
+    nt.links.new(sky.outputs["Color"], radiance.inputs[0])
+    nt.links.new(group.outputs["Sky Weight"], radiance.inputs[1])
+    emission = new_node(nt, "ShaderNodeEmission")  # radiance = colour x strength, as a Background's
+    emission.name = emission.label = EMISSION
+    emission.location = (1050, -900)
+    nt.links.new(radiance.outputs["Vector"], emission.inputs["Color"])
+    add = new_node(nt, "ShaderNodeAddShader")
+    add.name = add.label = ADD
+    add.location = (1200, -800)
+    nt.links.new(group.outputs["Shader Sky Below"], add.inputs[0])
+    nt.links.new(emission.outputs["Emission"], add.inputs[1])
