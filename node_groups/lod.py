@@ -77,6 +77,13 @@ def level_count(height, s0, n):
     return clamp(ceil(log2(maximum(reach / ((n - 1.0) * s0), 1.0))) + 1.0, 1.0, LEVELS_MAX)
 
 
+def bottom_half_width(height, depth):
+    """Half-width of the quad that closes the water at ``depth`` under a horizon sea: the levels'
+    reach, and as far again as a ray refracted at the critical angle goes sideways on its way
+    down (tan 48.6 degrees = 1.13 depths)."""
+    return REACH * horizon_distance(height) + 1.2 * depth
+
+
 def level_spacing(s0, level):
     return s0 * exp2(level)
 

@@ -17,7 +17,7 @@ from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 13  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 14  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
@@ -35,6 +35,8 @@ VERSION = 13  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 #     and footprint and the inverse local spacing
 # 13: Cull Sides: levels past the first keep only the bounding boxes of their strips inside the
 #     side planes of the camera's view (View Min, View Max) too
+# 14: Bottom Depth, Bottom Material: a black quad (an instance, not part of the sea's mesh)
+#     closes the water at its depth, so no refracted ray sees the world through it in Cycles
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -79,6 +81,8 @@ INPUTS = (
     # a 50 mm lens on a 36 mm sensor at 16:9.
     ("View Min", "VECTOR", (-0.36, -0.2025, 0.0)),
     ("View Max", "VECTOR", (0.36, 0.2025, 0.0)),
+    ("Bottom Depth", "FLOAT", 200.0),  # the sea's depth: where the black bottom closes the water
+    ("Bottom Material", "MATERIAL", None),  # none: no bottom
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
 
@@ -135,12 +139,41 @@ def _build(tree):
     b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
     b.link(gin.outputs["Material"], material.inputs["Material"])
     # A bake stores the finished sea per frame (seawater.bake_sea); unbaked it passes through.
+    closed = b.node("GeometryNodeJoinGeometry", depth=183)
+    b.link(_bottom(b, gin, cam, horizon), closed.inputs["Geometry"])
+    b.link(material.outputs["Geometry"], closed.inputs["Geometry"])
     bake = b.node("GeometryNodeBake", depth=183)
     bake.bake_items.new("GEOMETRY", "Geometry")
-    b.link(material.outputs["Geometry"], bake.inputs["Geometry"])
+    b.link(closed.outputs["Geometry"], bake.inputs["Geometry"])
     gout = b.node("NodeGroupOutput", depth=184)
     b.link(bake.outputs["Geometry"], gout.inputs["Geometry"])
     return tree
+
+
+def _bottom(b, gin, cam, horizon):
+    """A black quad closing the water at Bottom Depth under the whole sea, as an instance (the
+    sea's mesh stays the surface alone). The sea is an open surface, and Cycles lets a refracted
+    ray that leaves its volume without meeting anything see the world unabsorbed: through 200 m
+    of water a grey world showed as grey sea (docs/light-model.md). EEVEE's shader already
+    absorbs to the sea's depth. Under a patch the quad is the patch's square; under a horizon
+    sea it is centred on the camera (lod.bottom_half_width). It lies 1% deeper than the depth,
+    so a floor object at the sea's depth is the one seen (no z-fighting)."""
+    S = expr.Sock
+    depth = S(b, gin.outputs["Bottom Depth"])
+    half = expr.mix(S(b, gin.outputs["Size"]) * 0.5, lod.bottom_half_width(lod.camera_height(cam["z"]), depth), horizon)
+    quad = b.node("GeometryNodeMeshGrid", depth=180)
+    quad.inputs["Vertices X"].default_value = quad.inputs["Vertices Y"].default_value = 2
+    for axis in ("X", "Y"):
+        b.link((half * 2.0).socket, quad.inputs[f"Size {axis}"])
+    move = b.node("GeometryNodeTransform", depth=181)
+    b.link(quad.outputs["Mesh"], move.inputs["Geometry"])
+    b.link(expr.combine(cam["x"] * horizon, cam["y"] * horizon, depth * -1.01).socket, move.inputs["Translation"])
+    black = b.node("GeometryNodeSetMaterial", depth=182)
+    b.link(move.outputs["Geometry"], black.inputs["Geometry"])
+    b.link(gin.outputs["Bottom Material"], black.inputs["Material"])
+    instance = b.node("GeometryNodeGeometryToInstance", depth=182)
+    b.link(black.outputs["Geometry"], instance.inputs["Geometry"])
+    return instance.outputs["Instances"]
 
 
 def _displaced(b, gin, inp, cam, horizon, t, flat, spacing):

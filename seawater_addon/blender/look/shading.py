@@ -264,6 +264,24 @@ def _foam_texture(nt, amount):
     return textured.outputs["Value"]
 
 
+BOTTOM_MATERIAL = "SeaWater Sea Bottom"
+
+
+def bottom_material():
+    """The black material of the quad closing the water under every sea (node_groups.sea._bottom):
+    an emission of nothing, so a ray that reaches the bottom ends there in both engines."""
+    mat = bpy.data.materials.get(BOTTOM_MATERIAL)
+    if mat is None:
+        mat = compat.new_material(BOTTOM_MATERIAL)
+        nt = mat.node_tree
+        nt.nodes.clear()
+        black = new_node(nt, "ShaderNodeEmission")
+        black.inputs["Color"].default_value = (0.0, 0.0, 0.0, 1.0)
+        out = new_node(nt, "ShaderNodeOutputMaterial")
+        _link(nt, black.outputs["Emission"], out.inputs["Surface"])
+    return mat
+
+
 def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=None, name=MATERIAL, scene=None):
     """A new sea material; ``sun`` (a sun light object) drives the highlight when given."""
     sea = sea or SeaParams()

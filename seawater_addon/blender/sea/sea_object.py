@@ -39,6 +39,7 @@ _INPUTS = {
     "Cull Behind": "cull_behind",
     "Cull Sides": "cull_sides",
     "Min Wavelength": "min_wavelength",
+    "Bottom Depth": "depth",
 }
 
 
@@ -132,6 +133,8 @@ def set_modifier_inputs(obj, params: SeaParams):
     compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, "Map Longest"), longest)
     extent = node_groups.sea.EXTENTS.index(params.extent)
     compat.set_modifier_input(mod, node_groups.groups.socket_identifier(tree, "Extent"), extent)
+    bottom = node_groups.groups.socket_identifier(tree, "Bottom Material")
+    compat.set_modifier_input(mod, bottom, shading.bottom_material())
     obj.update_tag()
 
 
