@@ -21,8 +21,8 @@ pytestmark = pytest.mark.render
 
 # The sample scenes inside the bound today (measured at 160x90, EEVEE 4 / Cycles 32 samples):
 # default 0.0066-0.0074 / 0 %, helicopter 0.0042 / 0 %, underwater 0.0059 / 0.3 % (0.0320 / 27 %
-# before EEVEE looked the sky up along the bent ray). Outside it: boat 0.0149 / 3.0 %, deck
-# 0.0121 / 3.6 %, and the shallow and figure scenes (docs/light-model.md, #16).
+# before EEVEE looked the sky up along the bent ray). Outside it (12-20): boat 0.0174 / 5.7 %,
+# deck 0.0140 / 4.5 %, and the shallow and figure scenes (docs/light-model.md, #16).
 @pytest.mark.parametrize("name", ["default", "helicopter", "underwater"])
 def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
     import bpy
