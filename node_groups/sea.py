@@ -82,7 +82,7 @@ INPUTS = (
     ("View Min", "VECTOR", (-0.36, -0.2025, 0.0)),
     ("View Max", "VECTOR", (0.36, 0.2025, 0.0)),
     ("Bottom Depth", "FLOAT", 200.0),  # the sea's depth: where the black bottom closes the water
-    ("Bottom Material", "MATERIAL", None),  # none: no bottom
+    ("Bottom Material", "MATERIAL", None),  # sea_object sets it (shading.bottom_material)
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
 
@@ -138,10 +138,10 @@ def _build(tree):
     material = b.node("GeometryNodeSetMaterial", depth=182)
     b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
     b.link(gin.outputs["Material"], material.inputs["Material"])
-    # A bake stores the finished sea per frame (seawater.bake_sea); unbaked it passes through.
     closed = b.node("GeometryNodeJoinGeometry", depth=183)
     b.link(_bottom(b, gin, cam, horizon), closed.inputs["Geometry"])
     b.link(material.outputs["Geometry"], closed.inputs["Geometry"])
+    # A bake stores the finished sea per frame (seawater.bake_sea); unbaked it passes through.
     bake = b.node("GeometryNodeBake", depth=183)
     bake.bake_items.new("GEOMETRY", "Geometry")
     b.link(closed.outputs["Geometry"], bake.inputs["Geometry"])

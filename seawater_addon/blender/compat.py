@@ -54,6 +54,11 @@ def new_material(name):
     return mat
 
 
+def renders_nodes(world):
+    """Whether ``world`` renders its node tree (4.5: only with ``use_nodes``; 5.0: always)."""
+    return world.node_tree is not None and (world.use_nodes or not _NODES_ON_REQUEST)
+
+
 def new_world(name):
     """A new world with its node tree (Background -> World Output)."""
     world = bpy.data.worlds.new(name)

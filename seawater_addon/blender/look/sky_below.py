@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import bpy
 
+from .. import compat
 from . import shading
 from .node_build import new_node
 
@@ -30,9 +31,9 @@ def world_background(world):
     """(colour or Sky Texture node, strength) of a world the material can copy, or None: its
     World Output's surface is a Background whose strength is a constant and whose colour is a
     constant or a Sky Texture with its default direction."""
-    nt = world.node_tree if world is not None else None
-    if nt is None:
+    if world is None or not compat.renders_nodes(world):  # 4.5's colour-only world: not copied
         return None
+    nt = world.node_tree
     out = next((n for n in nt.nodes if n.bl_idname == "ShaderNodeOutputWorld" and n.is_active_output), None)
     if out is None or not out.inputs["Surface"].links:
         return None
