@@ -91,21 +91,25 @@ def test_an_automatic_floor_depth_is_the_seas_depth(tmp_path):
     assert deep[0] < 0.01 * explicit[0], (deep, explicit)  # red: exp(-0.34 x 197 m) more absorbed
 
 
-@pytest.mark.parametrize("engine", ["CYCLES", "EEVEE"])
-def test_deep_water_shows_no_world_through_it(tmp_path, engine):
+# A horizon sea seen 50 km from the origin: its bottom must follow the camera (its levels reach
+# 12.4 km from 10 m up), or Cycles sees the sky through the water there.
+@pytest.mark.parametrize(
+    ("engine", "extent", "x"), [("CYCLES", "PATCH", 0.0), ("EEVEE", "PATCH", 0.0), ("CYCLES", "HORIZON", 5e4)]
+)
+def test_deep_water_shows_no_world_through_it(tmp_path, engine, extent, x):
     """A flat sea 200 m deep under a uniform white sky of radiance 1, seen at 45 degrees, with
     reflection and highlight off: what comes up through 200 m of water is nothing (blue, the least
     absorbed: exp(-0.03 x 200 / 0.82) < 1e-3), so the sea shows the water body alone, a diffuse
     lobe of albedo c (the water colour) under a sky of radiance 1: c. Cycles showed the white sky
-    through it, c + (1 - F) = 0.99 in red: the sea is an open surface, and a refracted ray that
+    through it (measured 1.02, 1.12, 1.16; c + (1 - F) = 0.99 in red): the sea is an open surface, and a refracted ray that
     left its volume without meeting anything reached the world unabsorbed (the black bottom that
     closes the water now stops it: node_groups.sea._bottom)."""
     water = np.array([0.02, 0.12, 0.16])
     spec = {
-        "camera": {"location": [0.0, -10.0, 10.0], "look_at": [0.0, 0.0, 0.0], "lens": 100.0},
+        "camera": {"location": [x, -10.0, 10.0], "look_at": [x, 0.0, 0.0], "lens": 100.0},
         "sun": {"elevation": 60.0, "azimuth": 0.0, "strength": 0.0},
         "sky": {"type": "COLOR", "color": [1.0, 1.0, 1.0], "strength": 1.0},
-        "sea": {"extent": "PATCH", "size": 400.0, "resolution": 8, "waves": 1, "wind_speed": 0.0, "depth": 200.0},
+        "sea": {"extent": extent, "size": 400.0, "resolution": 8, "waves": 1, "wind_speed": 0.0, "depth": 200.0},
         "shading": {"reflection": False, "specular": False, "normal_map": False, "water_color": water.tolist()},
         "render": {
             "resolution": [16, 16],
