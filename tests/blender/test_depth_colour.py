@@ -101,9 +101,9 @@ def test_deep_water_shows_no_world_through_it(tmp_path, engine, extent, x):
     reflection and highlight off: what comes up through 200 m of water is nothing (blue, the least
     absorbed: exp(-0.03 x 200 / 0.82) < 1e-3), so the sea shows the water body alone, a diffuse
     lobe of albedo c (the water colour) under a sky of radiance 1: c. Cycles showed the white sky
-    through it (measured 1.02, 1.12, 1.16; c + (1 - F) = 0.99 in red): the sea is an open surface, and a refracted ray that
-    left its volume without meeting anything reached the world unabsorbed (the black bottom that
-    closes the water now stops it: node_groups.sea._bottom)."""
+    through it (measured 1.02, 1.12, 1.16; c + (1 - F) = 0.99 in red): the sea is an open
+    surface, and a refracted ray that left its volume without meeting anything reached the world
+    unabsorbed (the black bottom that closes the water now stops it: node_groups.sea._bottom)."""
     water = np.array([0.02, 0.12, 0.16])
     spec = {
         "camera": {"location": [x, -10.0, 10.0], "look_at": [x, 0.0, 0.0], "lens": 100.0},
