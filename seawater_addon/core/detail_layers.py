@@ -40,7 +40,10 @@ def detail_layers(sea: SeaParams, tile: float) -> tuple:
 
 
 def map_key(sea: SeaParams, tile: float, pixels: int) -> str:
-    """What the detail map's pixels depend on: a changed key means a new map."""
+    """What the detail map's pixels depend on: a changed key means a new map. Floats are keyed at
+    the single precision Blender stores settings in, so a sea built from a scene file's 3.3 and
+    the same sea read back from its properties (3.2999999523) share a map."""
     fields = ("spectrum", "wind_speed", "wind_direction", "fetch", "gamma", "sigma", "spreading", "seed", "depth")
     values = [getattr(sea, f) for f in fields]
-    return repr((*values, round(sea.shortest_geometry_wavelength, 9), tile, pixels))
+    values += [sea.shortest_geometry_wavelength, tile, pixels]
+    return repr(tuple(float(np.float32(v)) if isinstance(v, float) else v for v in values))
