@@ -10,5 +10,17 @@ import importlib
 
 _parent = __package__.rpartition(".")[0]
 node_groups = importlib.import_module(f"{_parent}.node_groups" if _parent else "node_groups")
-for _name in ("expr", "groups", "optics", "waves", "lod", "sea", "surface", "floating", "floor", "far_waves"):
+for _name in (
+    "expr",
+    "groups",
+    "optics",
+    "waves",
+    "lod",
+    "sea",
+    "surface",
+    "floating",
+    "floor",
+    "far_waves",
+    "texel_taps",
+):
     importlib.import_module(f"{node_groups.__name__}.{_name}")

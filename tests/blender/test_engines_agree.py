@@ -3,7 +3,7 @@
 Metric: mean absolute difference of the 8-bit PNGs (display values 0..1), and the share of
 5x5-pixel blocks whose mean differs by more than 0.05 in any channel (blocks average out
 the engines' different sampling noise). Measured here at 160x90, EEVEE 4 / Cycles 32
-samples on the default scene: mean 0.0066-0.0074, blocks over 0.05: 0.0 %. The bounds
+samples on the default scene: mean 0.0066, blocks over 0.05: 0.0 %. The bounds
 (core/agreement.py) are about twice that.
 """
 
@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from seawater_addon.blender import compat
 from seawater_addon.blender.batch import figures, render_setup, renderer, scene_build
 from seawater_addon.blender.look import images
 from seawater_addon.core import agreement
@@ -19,11 +20,33 @@ from seawater_addon.core.scene_file import load_scene
 pytestmark = pytest.mark.render
 
 
-# The sample scenes inside the bound today (measured at 160x90, EEVEE 4 / Cycles 32 samples):
-# default 0.0066-0.0074 / 0 %, helicopter 0.0042 / 0 %, underwater 0.0059 / 0.3 % (0.0320 / 27 %
-# before EEVEE looked the sky up along the bent ray). Outside it (12-20): boat 0.0174 / 5.7 %,
-# deck 0.0140 / 4.5 %, and the shallow and figure scenes (docs/light-model.md, #16).
-@pytest.mark.parametrize("name", ["default", "helicopter", "underwater"])
+# The sample scenes inside the bound today (measured at 160x90, EEVEE 4 / Cycles 32 samples, since
+# the detail map is read through four Closest taps, node_groups/texel_taps.py): default 0.0066 / 0 %,
+# deck 0.0117 / 0.7 % (0.0140 / 4.5 % through EEVEE's mipmaps), helicopter 0.0040 / 0 %, storm
+# 0.0125 / 0.5 %, underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig6a 0.0089 / 0 %,
+# fig8a 0.0055 / 0.7 %. Outside it: boat 0.0149 / 4.7 % (the hull), fig5 0.0154 / 0.2 %, fig6b
+# 0.0156 / 4.0 %, fig7a 0.0161 / 0.5 %, fig8b 0.0135 / 2.1 %, and over a shallow floor fig7b 0.0262 /
+# 23 % and tropical_shallows 0.0374 / 27 %: Cycles' floor gets no sky light (docs/light-model.md).
+@pytest.mark.parametrize(
+    "name",
+    [
+        "default",
+        pytest.param(
+            "deck",
+            marks=pytest.mark.skipif(
+                compat.VERSION < (5, 2, 0),
+                reason="EEVEE before 5.2 draws the middle distance darker: 5.0 0.0165 / 6.6 %, 4.5 0.0147 / 5.4 %",
+            ),
+        ),
+        "helicopter",
+        "storm",
+        "underwater",
+        "fig3_sphere_normal_map",
+        "fig4_sphere_normal_map",
+        "fig6a_no_reflection",
+        "fig8a_no_normal_map",
+    ],
+)
 def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
     import bpy
 

@@ -151,7 +151,7 @@ def derive_material(material, sea: SeaParams, scene):
     Called when the material is made and on every edit of the sea (derive.update_sea)."""
     nt = material.node_tree
     tile, size = material[DETAIL_TILE], material[DETAIL_SIZE]
-    texs = [nt.nodes[f"Detail Texture {i}"] for i in range(len(detail_layers.LAYERS))]
+    texs = detail_textures(nt)
     key = detail_layers.map_key(sea, tile, size)
     if texs[0].image is None or texs[0].image.get(MAP_KEY) != key:
         # Seas with the same spectrum share one map; another spectrum gets its own.
@@ -161,6 +161,7 @@ def derive_material(material, sea: SeaParams, scene):
             img = detail_image(sea, {"detail_tile": tile, "detail_size": size}, name=name)
         for tex in texs:
             tex.image = img
+    _set_tap_sizes(nt, texs[0].image)
     for i, layer in enumerate(detail_layers.detail_layers(sea, tile)):
         mapping = nt.nodes[f"Detail Layer {i}"]
         mapping.inputs["Scale"].default_value = (layer.tiles, layer.tiles, 1.0)
@@ -184,6 +185,70 @@ def derive_material(material, sea: SeaParams, scene):
     material[SLOPES] = (s.total, s.geometry, s.map_band)
     _apply_slopes(material)
     material[FRAME_RATE] = frame_rate(scene)
+
+
+DETAIL_TAPS = "Detail Taps {}"  # the group node giving layer i's four texel centres
+DETAIL_BLEND = "Detail Bilinear {}"
+
+
+def detail_textures(nt):
+    """The Image Texture nodes that read the detail map (four per layer; one in older materials)."""
+    return [n for n in nt.nodes if n.bl_idname == "ShaderNodeTexImage" and n.name.startswith("Detail Texture ")]
+
+
+def _detail_lookup(nt, i, vector, location):
+    """Layer ``i``'s detail map read at ``vector``: four Closest lookups blended bilinearly
+    (node_groups.texel_taps), which is Cycles' Linear lookup and no mip level in EEVEE, so EEVEE
+    keeps the slope variance of a minified map as Cycles does. Returns the colour socket; the
+    taps' Size and the textures' image are set by derive_material."""
+    x, y = location
+    taps = new_node(nt, "ShaderNodeGroup")
+    taps.node_tree = node_groups.texel_taps.texel_taps.ensure()
+    taps.name = taps.label = DETAIL_TAPS.format(i)
+    taps.location = (x, y)
+    blend = new_node(nt, "ShaderNodeGroup")
+    blend.node_tree = node_groups.texel_taps.bilinear.ensure()
+    blend.name = blend.label = DETAIL_BLEND.format(i)
+    blend.location = (x + 400, y)
+    _link(nt, vector, taps.inputs["Vector"])
+    for k, tap in enumerate(node_groups.texel_taps.TAPS):
+        tex = new_node(nt, "ShaderNodeTexImage")
+        tex.name = f"Detail Texture {i}" if k == 0 else f"Detail Texture {i} {tap}"
+        tex.interpolation = "Closest"
+        tex.extension = "REPEAT"
+        tex.location = (x + 200, y - 60 * k)
+        tex.hide = True
+        _link(nt, taps.outputs[tap], tex.inputs["Vector"])
+        _link(nt, tex.outputs["Color"], blend.inputs[tap])
+    _link(nt, taps.outputs["Weights"], blend.inputs["Weights"])
+    return blend.outputs["Color"]
+
+
+def upgrade_detail_taps(nt):
+    """Materials made before read each layer with one Linear lookup, which EEVEE mipmaps: they get
+    the four Closest taps new ones have (same links, same image)."""
+    for i in range(len(detail_layers.LAYERS)):
+        old = nt.nodes.get(f"Detail Texture {i}")
+        if old is None or nt.nodes.get(DETAIL_TAPS.format(i)) is not None or not old.inputs["Vector"].is_linked:
+            continue
+        source = old.inputs["Vector"].links[0].from_socket
+        targets = [link.to_socket for link in old.outputs["Color"].links]
+        image, location = old.image, tuple(old.location)
+        nt.nodes.remove(old)
+        color = _detail_lookup(nt, i, source, location)
+        for tex in detail_textures(nt):
+            tex.image = image
+        for target in targets:
+            _link(nt, color, target)
+    _set_tap_sizes(nt, detail_textures(nt)[0].image)
+
+
+def _set_tap_sizes(nt, image):
+    """The texel taps' Size: the detail map's texels a side."""
+    for i in range(len(detail_layers.LAYERS)):
+        taps = nt.nodes.get(DETAIL_TAPS.format(i))
+        if taps is not None and image is not None:  # a material made before: upgrade_detail_taps
+            taps.inputs["Size"].default_value = float(image.size[0])
 
 
 def upgrade_detail_lost(nt):
@@ -351,13 +416,8 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
         mapping.name = f"Detail Layer {i}"
         mapping.location = (-700, 300 - 300 * i)
         _link(nt, held.outputs["Vector"], mapping.inputs["Vector"])
-        tex = new_node(nt, "ShaderNodeTexImage")
-        tex.name = f"Detail Texture {i}"
-        tex.interpolation = "Linear"
-        tex.extension = "REPEAT"
-        tex.location = (-450, 300 - 300 * i)
-        _link(nt, mapping.outputs["Vector"], tex.inputs["Vector"])
-        _link(nt, tex.outputs["Color"], input_socket(mix, "A_Color" if i == 0 else "B_Color"))
+        color = _detail_lookup(nt, i, mapping.outputs["Vector"], (-450, 300 - 300 * i))
+        _link(nt, color, input_socket(mix, "A_Color" if i == 0 else "B_Color"))
     # The averaged layers' slopes scaled by the sea state's gain (core.sea_state.Slopes.map_gain):
     # colour = flat + (colour - flat) * gain, flat = (0.5, 0.5, 1) the encoded up normal.
     offset = new_node(nt, "ShaderNodeVectorMath")

@@ -39,6 +39,7 @@ def update_sea(obj, scene=None) -> bool:
         material = obj.active_material
         if shading.surface_node(material) is not None:
             shading.upgrade_detail_lost(material.node_tree)
+            shading.upgrade_detail_taps(material.node_tree)
         if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
             shading.derive_material(material, params, scene)
             sea_object.set_map_band(obj, material)
