@@ -240,14 +240,16 @@ def upgrade_detail_taps(nt):
             tex.image = image
         for target in targets:
             _link(nt, color, target)
-    _set_tap_sizes(nt, detail_textures(nt)[0].image)
+    texs = detail_textures(nt)
+    if texs:  # an artist may have taken the map out
+        _set_tap_sizes(nt, texs[0].image)
 
 
 def _set_tap_sizes(nt, image):
     """The texel taps' Size: the detail map's texels a side."""
     for i in range(len(detail_layers.LAYERS)):
         taps = nt.nodes.get(DETAIL_TAPS.format(i))
-        if taps is not None and image is not None:  # a material made before: upgrade_detail_taps
+        if taps is not None and image is not None:  # no taps: made before them (upgrade_detail_taps)
             taps.inputs["Size"].default_value = float(image.size[0])
 
 
