@@ -159,6 +159,16 @@ def refract(I, N, n1, n2):
     return vmix(T, reflect(I, Nf), tir), tir
 
 
+def sky_through_surface(ior):
+    """The share of a uniform sky's irradiance that a flat surface lets down to a point under it,
+    as a renderer that keeps radiance across the interface counts it (Cycles; no n^2 gain): the
+    sky squeezed into Snell's window, 1 / n^2 of the hemisphere's cosine-weighted solid angle,
+    times the hemispherical Fresnel transmittance, which with Schlick's F is
+    1 - F0 - (1 - F0) / 21 (the mean of (1 - cos)^5 over cos-weighted directions is 1/21)."""
+    f0 = schlick_f0(1.0, ior)
+    return (1.0 - f0) * (20.0 / 21.0) / (ior * ior)
+
+
 def sun_transmittance(L, depth, ior, absorption):
     """Beer-Lambert on the sun's way down to ``depth`` below a flat surface, per RGB channel:
     exp(-a depth / cos theta_t), theta_t the refracted sun ray's angle from the vertical

@@ -13,8 +13,8 @@
   emission; the sun lamp itself is kept out of glossy rays so the highlight is counted once.
 * Depth colour in Cycles: ``Shader Through Volume`` leaves the refracted light uncoloured and
   ``Volume`` absorbs it along each ray's real path (Beer-Lambert per RGB channel, the same
-  coefficients). Shadow rays pass unabsorbed: the sea casts no shadow, and the sun's way down
-  to a floor is the floor material's business (node_groups/floor.py).
+  coefficients). Shadow rays and diffuse rays pass unabsorbed: the sea casts no shadow, and the
+  light's way down to a floor is the floor material's business (node_groups/floor.py).
   EEVEE's ``Shader`` applies the absorption at the surface for a path to a flat floor.
 * The ``Debug`` output shows one term (``Debug`` input, see DEBUG) as emission, for the tests.
   It is a separate output so renders compile none of it unless a material output uses it.
@@ -27,7 +27,7 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 13  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 14  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
@@ -41,6 +41,7 @@ VERSION = 13  # 5: Shader Through Volume and Volume outputs (Cycles depth colour
 #     (node_groups.far_waves), tilts the shading normal
 # 13: Shader Sky Below and Sky Weight: EEVEE's view of the sky through Snell's window, looked up
 #     along the bent ray by the material (look/sky_below.py) instead of refracted unbent
+# 14: EEVEE's known floor takes the sky as it comes through the surface (Snell's window, Fresnel)
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -225,10 +226,22 @@ def _build(tree):
             up = b.node("ShaderNodeCombineXYZ", depth=d - 1)  # a linked normal: an unlinked one is ignored
             up.inputs["Z"].default_value = 1.0
             floor = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=Sock(b, up.outputs["Vector"], True))
-            lit = _color(b, inp("Floor Color", True)) * sun_down  # as the floor's own material has it
-            b.link((lit * refraction_color).socket, floor.inputs["Color"])
-            pick = _shader(b, "ShaderNodeMixShader", d + 1, Fac=clamp(inp("Floor Plane"), 0.0, 1.0) * above)
-            _pair(b, pick, refraction.outputs["BSDF"], floor.outputs["BSDF"])
+            seen_floor = _color(b, inp("Floor Color", True)) * sun_down * refraction_color  # as the floor has it
+            # The lobe is lit at the surface by the whole sky, where the floor under it gets what the
+            # surface lets through (optics.sky_through_surface, ~0.53: Cycles traces that); the sun
+            # reaches the floor whole (its shadow rays pass the sea), so the rest of its light is
+            # added as emission: C E_sun cos / pi, the diffuse lobe's own law.
+            k = optics.sky_through_surface(ior)
+            b.link(scale(seen_floor, k).socket, floor.inputs["Color"])
+            sun_cos = maximum(dot(L, (0.0, 0.0, 1.0)), 0.0)
+            sun_rest = _shader(b, "ShaderNodeEmission", d, Strength=1.0)
+            sun_rgb = _color(b, inp("Sun Color", True)) * seen_floor
+            sun_share = inp("Sun Irradiance") * sun_cos * (1.0 - k) / optics.PI
+            b.link(scale(sun_rgb, sun_share).socket, sun_rest.inputs["Color"])
+            floor_lit = _shader(b, "ShaderNodeAddShader", d + 1)
+            _pair(b, floor_lit, floor.outputs["BSDF"], sun_rest.outputs["Emission"])
+            pick = _shader(b, "ShaderNodeMixShader", d + 2, Fac=clamp(inp("Floor Plane"), 0.0, 1.0) * above)
+            _pair(b, pick, refraction.outputs["BSDF"], floor_lit.outputs["Shader"])
             through = pick.outputs["Shader"]
         refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
         add_body = _shader(b, "ShaderNodeAddShader", d + 2)
@@ -253,10 +266,13 @@ def _build(tree):
     a_max = maximum(
         maximum(maximum(dot(absorb, (1.0, 0.0, 0.0)), dot(absorb, (0.0, 1.0, 0.0))), dot(absorb, (0.0, 0.0, 1.0))), 1e-6
     )
-    not_shadow = 1.0 - Sock(b, light_path.outputs["Is Shadow Ray"])
+    # Neither shadow rays nor diffuse rays are absorbed: what lights a floor comes through the water
+    # once, and the floor's own material carries that (node_groups/floor.py: the sun's way down).
+    # A diffuse ray leaving the floor for the sky would take it a second time.
+    absorbed = 1.0 - Sock(b, light_path.outputs["Is Shadow Ray"]) - Sock(b, light_path.outputs["Is Diffuse Ray"])
     volume = _shader(b, "ShaderNodeVolumeAbsorption", d + 2)
     b.link((splat(1.0) - scale(absorb, 1.0 / a_max)).socket, volume.inputs["Color"])
-    b.link((a_max * not_shadow * refr_on).socket, volume.inputs["Density"])
+    b.link((a_max * absorbed * refr_on).socket, volume.inputs["Density"])
 
     # Debug channels as emission.
     dbg = inp("Debug")

@@ -123,3 +123,37 @@ def test_deep_water_shows_no_world_through_it(tmp_path, engine, extent, x):
     path = tmp_path / f"{engine}.exr"
     renderer.render_still(scene, path)
     np.testing.assert_allclose(images.read_image(path)[..., :3].mean((0, 1)), water, rtol=0.1, atol=0.004)
+
+
+@pytest.mark.parametrize(("engine", "samples"), [("CYCLES", 256), ("EEVEE", 4)])
+def test_a_floor_under_the_water_is_lit_by_the_sky_through_the_surface(tmp_path, engine, samples):
+    """A flat sea over a floor 2.5 m down, under a uniform white sky of radiance 1 and no sun,
+    seen straight down, reflection off. By hand: the sky reaches the floor squeezed into Snell's
+    window and through Schlick's Fresnel, irradiance pi k with k = (1 - F0)(20/21)/n^2 = 0.525
+    (optics.sky_through_surface; Cycles keeps radiance across the surface: no n^2 gain); the floor
+    of albedo 0.8 carries the way down (exp(-a d), the floor material's), then the view's way up
+    exp(-a d) and the surface (1 - F0): 0.8 k exp(-2 a d) (1 - F0) = (0.075, 0.310, 0.393).
+    Measured: EEVEE (0.0745, 0.3105, 0.389); Cycles (0.082, 0.333, 0.423), its Principled floor's
+    diffuse a little brighter than Lambert's seen head-on.
+    Cycles showed (0.0004, 0.0041, 0.0062): a diffuse ray from the floor that refracts is a
+    refractive caustic, which the batch settings turned off; EEVEE (0.142, 0.592, 0.742) lit its
+    floor lobe with the whole sky."""
+    n, d, albedo = 1.333, 2.5, 0.8
+    f0 = ((n - 1.0) / (n + 1.0)) ** 2
+    k = (1.0 - f0) * (20.0 / 21.0) / n**2
+    want = albedo * k * np.exp(-2.0 * PURE_WATER * d) * (1.0 - f0)
+    spec = {
+        **SCENE,
+        "sun": {"elevation": 89.0, "azimuth": 0.0, "strength": 0.0},
+        "sky": {"type": "COLOR", "color": [1.0, 1.0, 1.0], "strength": 1.0},
+        "shading": {**SCENE["shading"], "reflection": False},
+        "floor": {**SCENE["floor"], "depth": d},
+        "render": {**SCENE["render"], "engine": engine, "samples": samples},
+    }
+    scene = scene_build.build_scene(parse_scene(spec))
+    session.make_current(scene)
+    path = tmp_path / f"{engine}.exr"
+    renderer.render_still(scene, path)
+    got = images.read_image(path)[4:12, 4:12, :3].reshape(-1, 3).mean(0)
+    print(f"{engine}: {got}, by hand {want}")
+    np.testing.assert_allclose(got, want, rtol=0.1, atol=0.004)

@@ -24,9 +24,11 @@ pytestmark = pytest.mark.render
 # the detail map is read through four Closest taps, node_groups/texel_taps.py): default 0.0066 / 0 %,
 # deck 0.0117 / 0.7 % (0.0140 / 4.5 % through EEVEE's mipmaps), helicopter 0.0040 / 0 %, storm
 # 0.0125 / 0.5 %, underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig6a 0.0089 / 0 %,
-# fig8a 0.0055 / 0.7 %. Outside it: boat 0.0149 / 4.7 % (the hull), fig5 0.0154 / 0.2 %, fig6b
-# 0.0156 / 4.0 %, fig7a 0.0161 / 0.5 %, fig8b 0.0135 / 2.1 %, and over a shallow floor fig7b 0.0262 /
-# 23 % and tropical_shallows 0.0374 / 27 %: Cycles' floor gets no sky light (docs/light-model.md).
+# fig8a 0.0055 / 0.7 %, and since the floor under the water gets the sky through the surface in
+# both engines (docs/light-model.md) fig7b 0.0110 / 0 % (0.0262 / 23 % before). Outside it: boat
+# 0.0151 / 5.2 % (the hull), fig5 0.0154 / 0.2 %, fig6b 0.0156 / 4.0 %, fig7a 0.0161 / 0.5 %, fig8b
+# 0.0135 / 2.1 %, tropical_shallows 0.0288 / 1.9 % (0.0374 / 27 % before; its caustics differ per
+# pixel, and Cycles at 32 samples is itself 0.011 from Cycles at 512).
 @pytest.mark.parametrize(
     "name",
     [
@@ -44,6 +46,7 @@ pytestmark = pytest.mark.render
         "fig3_sphere_normal_map",
         "fig4_sphere_normal_map",
         "fig6a_no_reflection",
+        "fig7b_refraction",
         "fig8a_no_normal_map",
     ],
 )

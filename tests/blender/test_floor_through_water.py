@@ -52,7 +52,9 @@ def test_eevee_shows_the_floor_to_the_bottom_row_as_cycles_does(tmp_path):
     rows = cycles.shape[0] // 10  # the bottom 10% of rows
     bottom = np.abs(eevee[-rows:] - cycles[-rows:]).mean()
     before = np.abs(screen_space[-rows:] - cycles[-rows:]).mean()
-    # measured: 0.048 (EEVEE 4-11% brighter in green and blue there), before 0.325 (grey-black rows)
-    assert bottom < 0.06, bottom
+    # measured: 0.0126, within the bound of 0.015 (0.048 before the floor took the sky through
+    # the surface in both engines, EEVEE 4-11% brighter in green and blue), before the floor plane
+    # 0.307-0.325 (grey-black rows)
+    assert bottom < 0.015, bottom
     assert before > 3.0 * bottom, (before, bottom)
-    assert np.abs(eevee - cycles).mean() < 0.05  # the whole frame: measured 0.038 (before 0.084)
+    assert np.abs(eevee - cycles).mean() < 0.02  # the whole frame: measured 0.013 (0.038, and 0.084 before)

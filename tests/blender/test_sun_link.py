@@ -58,6 +58,7 @@ def test_add_sea_follows_a_rotated_sun_of_strength_5_also_when_it_moves(linked):
     assert angle_deg(direction, sun.matrix_world.col[2].xyz) < 1.0
     assert irradiance == pytest.approx(2.5)
     assert not sun.visible_glossy and sun.data.specular_factor == 0.0  # counted once, by the sea
+    assert not sun.visible_transmission  # under the water: by shadow rays, not again through refraction
 
 
 def test_add_sea_without_a_sun_adds_one_and_links_it(linked):
@@ -90,8 +91,8 @@ def test_linking_another_sun_gives_the_first_its_specular_back(linked):
     second = new_sun(linked, "Second", energy=3.0)
     linked.seawater.sun = second
     assert highlight(sea)[1] == pytest.approx(3.0)
-    assert first.visible_glossy and first.data.specular_factor == 1.0
-    assert not second.visible_glossy
+    assert first.visible_glossy and first.data.specular_factor == 1.0 and first.visible_transmission
+    assert not second.visible_glossy and not second.visible_transmission
 
 
 def test_a_material_made_without_a_sun_has_no_highlight():

@@ -156,3 +156,18 @@ def test_the_suns_way_down_follows_snell_and_beer_lambert(elevation):
     assert O.sun_transmittance(L, d, n, a) == pytest.approx(want, rel=1e-9)
     if elevation == 90.0:  # straight down: the path is the depth
         assert O.sun_transmittance(L, d, n, a) == pytest.approx(np.exp(-a * d))
+
+
+def test_the_sky_under_a_flat_surface_is_snells_window_times_fresnel():
+    # A different method: trace the directions under the water. Each direction within the window
+    # (theta_w < asin(1/n)) sees the sky along its refracted air direction with radiance (1 - F),
+    # F Schlick's at the air-side cosine, and adds cos(theta_w) d(omega_w); a uniform sky of
+    # radiance 1 gives pi over the whole hemisphere in air.
+    n = 1.333
+    theta_w = np.linspace(0.0, math.asin(1.0 / n), 200001)
+    sin_a = np.clip(n * np.sin(theta_w), 0.0, 1.0)
+    cos_a = np.sqrt(1.0 - sin_a**2)
+    f, _f0 = node_groups.optics.fresnel(cos_a, 1.0, n)
+    irradiance = trapezoid((1.0 - f) * np.cos(theta_w) * 2.0 * math.pi * np.sin(theta_w), theta_w)
+    assert node_groups.optics.sky_through_surface(n) == pytest.approx(irradiance / math.pi, rel=1e-4)
+    assert node_groups.optics.sky_through_surface(n) == pytest.approx(0.525, abs=1e-3)

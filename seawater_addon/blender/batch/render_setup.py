@@ -60,7 +60,11 @@ def configure(
         cy.glossy_bounces = 4
         cy.transmission_bounces = 8
         cy.caustics_reflective = False
-        cy.caustics_refractive = False
+        # On: a floor under the water gets the sky through the surface only by a diffuse ray that
+        # refracts there, which Cycles counts as a refractive caustic (with them off the floor got
+        # no sky light at all: docs/light-model.md). The sun is kept out of such rays (follow_sun):
+        # its light reaches the floor by shadow rays and the caustics texture.
+        cy.caustics_refractive = True
     if sun is not None:
         # Soft shadows from the sun's angular size: EEVEE jitters the shadow map over the disc,
         # Cycles samples the disc.

@@ -517,9 +517,13 @@ def follow_sun(material, sun):
     prop_driver(node.inputs["Sun Irradiance"], None, sun, "data.energy")
     # The highlight is the material's Eq. 5; keep the lamp out of glossy rays (Cycles)
     # and out of specular lighting (EEVEE) so it is not counted twice (release_sun undoes it).
+    # Out of transmission rays too: under the water its light comes by shadow rays (the sea casts
+    # none) and the caustics texture; a diffuse ray refracted onto its disc counted it again, in
+    # fireflies (measured: a floor under a refracting plane 1.12 against 0.87).
     if TAKEN not in sun:
-        sun[TAKEN] = [float(sun.visible_glossy), float(sun.data.specular_factor)]
+        sun[TAKEN] = [float(sun.visible_glossy), float(sun.data.specular_factor), float(sun.visible_transmission)]
     sun.visible_glossy = False
+    sun.visible_transmission = False
     sun.data.specular_factor = 0.0
 
 
@@ -528,9 +532,10 @@ TAKEN = "seawater_highlight"  # on a sun whose own specular the sea's highlight 
 
 def release_sun(sun):
     """Give a sun that no sea follows any more its own specular back."""
-    glossy, specular = sun[TAKEN]
+    glossy, specular, *transmission = sun[TAKEN]  # suns taken before kept no transmission
     sun.visible_glossy = bool(glossy)
     sun.data.specular_factor = specular
+    sun.visible_transmission = bool(transmission[0]) if transmission else True
     del sun[TAKEN]
 
 
