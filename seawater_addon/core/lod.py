@@ -78,3 +78,9 @@ def clip_end_needed(camera_z: float) -> float:
     need = horizon_distance(camera_z) * 1.05
     step = 10.0 ** math.floor(math.log10(need))
     return math.ceil(need / step) * step
+
+
+def bottom_half_width(camera_z: float, depth: float) -> float:
+    """Half-width of the black quad that closes a horizon sea's water at ``depth`` around a camera
+    at ``camera_z`` (the node tree's own formula): a flat floor this wide reaches the horizon."""
+    return float(L.bottom_half_width(L.camera_height(np.float64(camera_z)), np.float64(depth)))

@@ -3,7 +3,7 @@
 Metric: mean absolute difference of the 8-bit PNGs (display values 0..1), and the share of
 5x5-pixel blocks whose mean differs by more than 0.05 in any channel (blocks average out
 the engines' different sampling noise). Measured here at 160x90, EEVEE 4 / Cycles 32
-samples on the default scene: mean 0.0066, blocks over 0.05: 0.0 %. The bounds
+samples on the default scene: mean 0.0070, blocks over 0.05: 1.0 %. The bounds
 (core/agreement.py) are about twice that.
 """
 
@@ -20,15 +20,15 @@ from seawater_addon.core.scene_file import load_scene
 pytestmark = pytest.mark.render
 
 
-# The sample scenes inside the bound today (measured at 160x90, EEVEE 4 / Cycles 32 samples, since
-# the detail map is read through four Closest taps, node_groups/texel_taps.py): default 0.0066 / 0 %,
-# deck 0.0117 / 0.7 % (0.0140 / 4.5 % through EEVEE's mipmaps), helicopter 0.0040 / 0 %, storm
-# 0.0125 / 0.5 %, underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig6a 0.0089 / 0 %,
-# fig8a 0.0055 / 0.7 %, and since the floor under the water gets the sky through the surface in
-# both engines (docs/light-model.md) fig7b 0.0110 / 0 % (0.0262 / 23 % before). Outside it: boat
-# 0.0151 / 5.2 % (the hull), fig5 0.0154 / 0.2 %, fig6b 0.0156 / 4.0 %, fig7a 0.0161 / 0.5 %, fig8b
-# 0.0135 / 2.1 %, tropical_shallows 0.0288 / 1.9 % (0.0374 / 27 % before; its caustics differ per
-# pixel, and Cycles at 32 samples is itself 0.011 from Cycles at 512).
+# The sample scenes inside the bound today, measured at 160x90, EEVEE 4 / Cycles 32 samples, since
+# every sea but the underwater one reaches the horizon (#14 item 7) and the physical sky is mirrored
+# below the horizon (look/sky_below.mirror_below_horizon): default 0.0070 / 1.0 %, deck 0.0115 /
+# 1.2 %, helicopter 0.0041 / 0 %, storm 0.0050 / 0 %, underwater 0.0064 / 0 %, fig3 0.0010 / 0.2 %,
+# fig4 0.0007 / 0 %, fig5 0.0112 / 0.2 %, fig6a 0.0068 / 0 %, fig6b 0.0075 / 0.2 %, fig7a 0.0128 / 0 %,
+# fig7b 0.0096 / 0 %, fig8a 0.0044 / 0 %, fig8b 0.0067 / 0 %. As patches fig5, fig6b, fig7a and fig8b
+# were outside it (their far sea was a band of world above the patch's edge). Outside it still: boat
+# 0.0139 / 3.0 % (the hull) and tropical_shallows 0.0346 / 4.0 % (its caustics differ per pixel; Cycles
+# at 32 samples is itself 0.011 from Cycles at 512).
 @pytest.mark.parametrize(
     "name",
     [
@@ -45,9 +45,13 @@ pytestmark = pytest.mark.render
         "underwater",
         "fig3_sphere_normal_map",
         "fig4_sphere_normal_map",
+        "fig5_realistic",
         "fig6a_no_reflection",
+        "fig6b_reflection",
+        "fig7a_no_refraction",
         "fig7b_refraction",
         "fig8a_no_normal_map",
+        "fig8b_normal_map",
     ],
 )
 def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):

@@ -5,7 +5,8 @@ import math
 import bpy
 import numpy as np
 import pytest
-from mathutils import Euler, Vector
+from horizon_view import missing_sea
+from mathutils import Euler
 
 from seawater_addon.blender import compat
 from seawater_addon.blender.sea import camera_follow, derive, sea_object
@@ -287,39 +288,13 @@ def test_every_pixel_below_the_horizon_is_sea(scene, camera, where):
     sea = horizon_sea(scene)
     r = scene.render
     w, h = 48, 27
-    old = (r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage, r.film_transparent, r.filepath)
-    r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage = "CYCLES", w, h, 100
-    r.film_transparent = True
-    scene.cycles.samples = 1
+    old = (r.resolution_x, r.resolution_y, r.resolution_percentage)
+    r.resolution_x, r.resolution_y, r.resolution_percentage = w, h, 100
     derive.update_sea(sea, scene)  # the pixel angle of this resolution
     try:
-        bpy.ops.render.render()
-        img = bpy.data.images["Render Result"]
-        path = bpy.app.tempdir + "horizon.exr"
-        r.image_settings.file_format = "OPEN_EXR"
-        img.save_render(path)
-        saved = bpy.data.images.load(path)
-        px = np.array(saved.pixels[:], np.float32).reshape(h, w, 4)
-        bpy.data.images.remove(saved)
+        below, missing = missing_sea(scene, w, h)
     finally:
-        r.engine, r.resolution_x, r.resolution_y, r.resolution_percentage, r.film_transparent, r.filepath = old
-        r.image_settings.file_format = "PNG"
-    # The view ray of each pixel centre, in world space.
-    frame = [Vector(v) for v in camera.data.view_frame(scene=scene)]  # top-right, bottom-right, bottom-left, top-left
-    tr, br, bl, tl = frame
-    rot = camera.matrix_world.to_3x3()
-    margin = 2.0 * lod.pixel_angle(camera.data.angle, w, h)
-    dip = lod.horizon_dip(camera.location.z)
-    missing = 0
-    below = 0
-    for j in range(h):  # image rows from the bottom
-        for i in range(w):
-            u, v = (i + 0.5) / w, (j + 0.5) / h
-            d = rot @ ((bl * (1 - u) + br * u) * (1 - v) + (tl * (1 - u) + tr * u) * v)
-            depression = -math.asin(d.normalized().z)
-            if depression > dip + margin:
-                below += 1
-                missing += px[j, i, 3] < 0.99
+        r.resolution_x, r.resolution_y, r.resolution_percentage = old
     assert below > 0
     assert missing == 0, f"{missing} of {below} pixels below the horizon show no sea"
 

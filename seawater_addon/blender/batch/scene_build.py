@@ -10,7 +10,7 @@ from typing import cast
 import bpy
 from mathutils import Vector
 
-from ...core import hull_shape
+from ...core import hull_shape, lod
 from ...core.scene_file import SceneSpec
 from .. import compat
 from ..look import floor, shading, sky_below, sphere
@@ -144,12 +144,24 @@ def _boat(scene, spec: SceneSpec, sea):
     return boat
 
 
+def floor_square(spec: SceneSpec):
+    """Where the floor lies: (centre x, centre y, half-width). Under a patch it is the patch's
+    square; under a horizon sea the square of the black quad that closes its water around the
+    camera (lod.bottom_half_width), so the floor reaches the horizon and the black never shows.
+    The floor object stays at the origin, so its caustics' Object coordinates keep their tile."""
+    if spec.sea.extent != "HORIZON":
+        return 0.0, 0.0, spec.sea.size / 2.0
+    x, y, z = spec.camera["location"]
+    return float(x), float(y), lod.bottom_half_width(z, spec.sea.depth)
+
+
 def _floor(scene, spec: SceneSpec, sea):
     """A flat sandy floor under the sea (what refraction and caustics land on), lit through the
     sea's water by the scene's sun."""
-    half = spec.sea.size / 2.0
+    cx, cy, half = floor_square(spec)
     me = bpy.data.meshes.new(spec.name + " Floor")
-    me.from_pydata([(-half, -half, 0), (half, -half, 0), (half, half, 0), (-half, half, 0)], [], [(0, 1, 2, 3)])
+    corners = [(cx + sx * half, cy + sy * half, 0.0) for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    me.from_pydata(corners, [], [(0, 1, 2, 3)])
     mat = floor.floor_material(spec.name + " Floor", spec.floor["color"], sea)
     floor.follow_sun(mat, sun_link.linked_sun(scene))
     me.materials.append(mat)
@@ -177,4 +189,5 @@ def _world(spec: SceneSpec):
     tex.sun_elevation = math.radians(max(spec.sun["elevation"], 0.0))
     tex.sun_rotation = math.radians(spec.sun["azimuth"] + 90.0)
     nt.links.new(tex.outputs["Color"], bg.inputs["Color"])
+    sky_below.mirror_below_horizon(nt, tex)
     return world

@@ -20,6 +20,7 @@ from . import shading
 from .node_build import new_node
 
 SKY = "SeaWater Sky Below"  # the copy of the world's sky, looked up along T
+MIRROR = "SeaWater Sky Mirror"  # the world's view direction with z >= 0 (mirror_below_horizon)
 ADD = shading.SKY_BELOW  # Shader Sky Below + the sky's emission: EEVEE's output reads it
 RADIANCE, EMISSION = SKY + " Radiance", SKY + " Emission"
 _NODES = (SKY, RADIANCE, EMISSION, ADD)
@@ -30,7 +31,7 @@ _NODE_BASE = {p.identifier for p in bpy.types.ShaderNode.bl_rna.properties}
 def world_background(world):
     """(colour or Sky Texture node, strength) of a world the material can copy, or None: its
     World Output's surface is a Background whose strength is a constant and whose colour is a
-    constant or a Sky Texture with its default direction."""
+    constant or a Sky Texture with its default direction (or mirrored below the horizon)."""
     if world is None or not compat.renders_nodes(world):  # 4.5's colour-only world: not copied
         return None
     nt = world.node_tree
@@ -45,10 +46,34 @@ def world_background(world):
     if not color.links:
         return tuple(color.default_value), strength
     tex = color.links[0].from_node
+    if tex.bl_idname != "ShaderNodeTexSky":
+        return None
     # By identifier: 5.2 finds no input by name on a Sky Texture its tree has not yet updated.
-    if tex.bl_idname != "ShaderNodeTexSky" or shading.input_socket(tex, "Vector").links:
+    vector = shading.input_socket(tex, "Vector").links
+    if vector and vector[0].from_node.name != MIRROR:  # T points up: the mirror changes nothing there
         return None
     return tex, strength
+
+
+def mirror_below_horizon(nt, tex):
+    """Show the Sky Texture ``tex`` of the world tree ``nt`` below the horizon as it is above,
+    mirrored in the horizontal plane: what a sea to the horizon shows there. A physical sky is
+    dark below the horizon, and EEVEE reflects the world probe where a wave's back sends the
+    view ray down (Cycles' ray meets the next wave instead): the default scene as a horizon sea
+    drew dark lines along the crests, 0.015 darker than Cycles in its fifth sixth of rows, and
+    0.0055 with the mirror. Cycles' image moved by 0.0005."""
+    coords = new_node(nt, "ShaderNodeTexCoord")  # a world's Generated: the view direction
+    split = new_node(nt, "ShaderNodeSeparateXYZ")
+    up = new_node(nt, "ShaderNodeMath")
+    up.operation = "ABSOLUTE"
+    mirror = new_node(nt, "ShaderNodeCombineXYZ")
+    mirror.name = mirror.label = MIRROR
+    nt.links.new(coords.outputs["Generated"], split.inputs[0])
+    nt.links.new(split.outputs["X"], mirror.inputs["X"])
+    nt.links.new(split.outputs["Y"], mirror.inputs["Y"])
+    nt.links.new(split.outputs["Z"], up.inputs[0])
+    nt.links.new(up.outputs["Value"], mirror.inputs["Z"])
+    nt.links.new(mirror.outputs["Vector"], shading.input_socket(tex, "Vector"))
 
 
 def show_sky(material, world) -> bool:
