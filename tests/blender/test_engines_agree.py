@@ -29,29 +29,32 @@ pytestmark = pytest.mark.render
 # were outside it (their far sea was a band of world above the patch's edge). Outside it still: boat
 # 0.0139 / 3.0 % (the hull) and tropical_shallows 0.0346 / 4.0 % (its caustics differ per pixel; Cycles
 # at 32 samples is itself 0.011 from Cycles at 512).
+def _from_5_2(name, measured):
+    """A scene EEVEE draws inside the bound from Blender 5.2 on; ``measured`` what 5.0 and 4.5 gave.
+    In the default scene their screen-space reflection draws thin dark lines along the crests in
+    the middle distance, where a wave's back sends the view ray below the horizon, mirrored sky or
+    not (gone with EEVEE's ray tracing off; docs/light-model.md); 5.2 falls back to the world."""
+    reason = f"EEVEE before 5.2 is outside the bound here: {measured}"
+    return pytest.param(name, marks=pytest.mark.skipif(compat.VERSION < (5, 2, 0), reason=reason))
+
+
 @pytest.mark.parametrize(
     "name",
     [
-        "default",
-        pytest.param(
-            "deck",
-            marks=pytest.mark.skipif(
-                compat.VERSION < (5, 2, 0),
-                reason="EEVEE before 5.2 draws the middle distance darker: 5.0 0.0165 / 6.6 %, 4.5 0.0147 / 5.4 %",
-            ),
-        ),
+        _from_5_2("default", "5.0 0.0123 / 5.0 %, 4.5 0.0110 / 5.0 %"),
+        _from_5_2("deck", "5.0 0.0165 / 6.6 %, 4.5 0.0147 / 5.4 %"),
         "helicopter",
         "storm",
         "underwater",
         "fig3_sphere_normal_map",
         "fig4_sphere_normal_map",
-        "fig5_realistic",
+        _from_5_2("fig5_realistic", "5.0 0.0140 / 3.6 %, 4.5 0.0122 / 2.4 %"),
         "fig6a_no_reflection",
-        "fig6b_reflection",
-        "fig7a_no_refraction",
+        _from_5_2("fig6b_reflection", "5.0 0.0100 / 2.3 %, 4.5 inside"),
+        _from_5_2("fig7a_no_refraction", "5.0 0.0151 / 1.9 %, 4.5 inside"),
         "fig7b_refraction",
         "fig8a_no_normal_map",
-        "fig8b_normal_map",
+        _from_5_2("fig8b_normal_map", "5.0 0.0091 / 2.1 %, 4.5 inside"),
     ],
 )
 def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
