@@ -66,5 +66,8 @@ def test_a_floor_under_a_horizon_sea_covers_the_black_that_closes_its_water():
         assert (corners[:, :2].min(axis=0) <= quad[:, :2].min(axis=0) + 1e-3).all()
         assert (corners[:, :2].max(axis=0) >= quad[:, :2].max(axis=0) - 1e-3).all()
         assert quad[:, 2].max() < corners[:, 2].min()  # and the floor lies above it
+        # It shades nothing under the water; as a caster to the horizon it cost EEVEE's sun
+        # shadow map half its time (31 s against 15 s at 160x90), for the same image.
+        assert not floor.visible_shadow
     finally:
         bpy.data.scenes.remove(scene)

@@ -167,6 +167,10 @@ def _floor(scene, spec: SceneSpec, sea):
     me.materials.append(mat)
     obj = bpy.data.objects.new(spec.name + " Floor", me)
     obj.location.z = -spec.floor["depth"]
+    # Under the water, with the light from above, a flat floor shades nothing. As a shadow caster
+    # reaching the horizon it cost EEVEE's sun shadow map half its time (tropical_shallows at
+    # 160x90: 31 s against 15 s), for an image the same within 1e-4.
+    obj.visible_shadow = False
     scene.collection.objects.link(obj)
     return obj
 
