@@ -193,5 +193,6 @@ def _world(spec: SceneSpec):
     tex.sun_elevation = math.radians(max(spec.sun["elevation"], 0.0))
     tex.sun_rotation = math.radians(spec.sun["azimuth"] + 90.0)
     nt.links.new(tex.outputs["Color"], bg.inputs["Color"])
-    sky_below.mirror_below_horizon(nt, tex)
+    if spec.sea_enabled and spec.sea.extent == "HORIZON":  # a patch leaves the world below in view
+        sky_below.mirror_below_horizon(nt, tex)
     return world

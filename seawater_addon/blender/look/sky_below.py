@@ -61,7 +61,8 @@ def mirror_below_horizon(nt, tex):
     dark below the horizon, and EEVEE reflects the world probe where a wave's back sends the
     view ray down (Cycles' ray meets the next wave instead): the default scene as a horizon sea
     drew dark lines along the crests, 0.015 darker than Cycles in its fifth sixth of rows, and
-    0.0055 with the mirror. Cycles' image moved by 0.0005."""
+    0.0055 with the mirror. Cycles' image moved by 0.0005. For a horizon sea's world only: past a
+    patch's edge the world below the horizon is in view."""
     coords = new_node(nt, "ShaderNodeTexCoord")  # a world's Generated: the view direction
     split = new_node(nt, "ShaderNodeSeparateXYZ")
     up = new_node(nt, "ShaderNodeMath")
