@@ -13,7 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Literal
 
-from . import expr
+from . import expr, prebuilt
 
 VERSION_KEY = "seawater_version"
 TreeType = Literal["ShaderNodeTree", "GeometryNodeTree"]
@@ -51,6 +51,8 @@ def ensure_tree(name: str, tree_type: TreeType, version: int, inputs, outputs, b
     import bpy
 
     tree = local_tree(name)
+    if tree is None and prebuilt.load():  # a fresh file: the groups as the last build left them
+        tree = local_tree(name)
     if tree is not None and tree.bl_idname != tree_type:
         raise ValueError(f"node group {name!r} exists but is a {tree.bl_idname}, not a {tree_type}")
     if tree is not None and tree.get(VERSION_KEY, 0) >= version:
@@ -60,10 +62,21 @@ def ensure_tree(name: str, tree_type: TreeType, version: int, inputs, outputs, b
     tree.nodes.clear()  # the interface is reconciled by add_interface, keeping socket identities
     if VERSION_KEY in tree:
         del tree[VERSION_KEY]
-    add_interface(tree, inputs, outputs)
-    build(tree)
+    global _building
+    _building += 1
+    try:
+        add_interface(tree, inputs, outputs)
+        build(tree)
+    finally:
+        _building -= 1
     tree[VERSION_KEY] = version
+    tree[prebuilt.SOURCE_KEY] = prebuilt.digest()
+    if not _building:  # the outermost build (a group's build ensures its subgroups) is done
+        prebuilt.store()
     return tree
+
+
+_building = 0  # builds under way: ensure_tree nests
 
 
 def add_interface(tree, inputs, outputs):

@@ -5,7 +5,11 @@ as its own interpreter (see test_extension_install.py). Prints one JSON line of 
 """
 
 import json
+import os
 import sys
+
+# The installed extension keeps its built node groups in its own user folder (node_groups/prebuilt.py).
+os.environ.pop("SEAWATER_NODE_CACHE", None)
 
 import bpy
 
@@ -50,6 +54,8 @@ out["installed"].pop("timers")
 bpy.ops.seawater.add_sea(extent="PATCH", resolution=16, waves=4)
 out["node_groups"] = sorted(g.name for g in bpy.data.node_groups if g.name.startswith("SeaWater"))
 out["node_groups_module"] = sys.modules[module + ".seawater_addon.node_library"].node_groups.__name__
+kept = bpy.utils.extension_path_user(module, path="node-groups")
+out["node_groups_kept"] = sorted(os.listdir(kept)) if os.path.isdir(kept) else []
 out["sea_vertices"] = len(bpy.context.active_object.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)
 # ... and renders: the panel's Cycles Check, a camera looking down at the sea, a tiny image.
 scene = bpy.context.scene

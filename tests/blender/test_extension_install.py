@@ -47,6 +47,9 @@ def test_install_enable_disable_reenable(built_zip, tmp_path, root):
     # the installed copy found its node groups, as a sibling package inside the extension
     assert res["node_groups_module"] == "bl_ext.user_default.seawater.node_groups"
     assert {"SeaWater Sea", "SeaWater Surface", "SeaWater Fresnel", "SeaWater Beckmann"} <= set(res["node_groups"])
+    # ... and kept them, built, in the extension's own user folder for the next session
+    (kept,) = res["node_groups_kept"]
+    assert kept.startswith("node-groups-") and kept.endswith(".blend")
     assert res["sea_vertices"] == 16 * 16
     assert 0.02 < res["render_mean"] < 0.98  # the installed add-on's sea renders (not black, not blank)
     # disabling leaves nothing behind; re-enabling restores everything
