@@ -3,7 +3,7 @@
 Metric: mean absolute difference of the 8-bit PNGs (display values 0..1), and the share of
 5x5-pixel blocks whose mean differs by more than 0.05 in any channel (blocks average out
 the engines' different sampling noise). Measured here at 160x90, EEVEE 4 / Cycles 32
-samples on the default scene: mean 0.0070, blocks over 0.05: 1.0 %. The bounds
+samples on the default scene: mean 0.0071, blocks over 0.05: 1.2 %. The bounds
 (core/agreement.py) are about twice that.
 """
 
@@ -21,14 +21,14 @@ pytestmark = pytest.mark.render
 
 
 # The sample scenes inside the bound today, measured at 160x90, EEVEE 4 / Cycles 32 samples, since
-# every sea but the underwater one reaches the horizon (#14 item 7) and the physical sky is mirrored
-# below the horizon (look/sky_below.mirror_below_horizon): default 0.0070 / 1.0 %, deck 0.0115 /
-# 1.2 %, helicopter 0.0041 / 0 %, storm 0.0050 / 0 %, underwater 0.0064 / 0 %, fig3 0.0010 / 0.2 %,
-# fig4 0.0007 / 0 %, fig5 0.0112 / 0.2 %, fig6a 0.0068 / 0 %, fig6b 0.0075 / 0.2 %, fig7a 0.0128 / 0 %,
-# fig7b 0.0096 / 0 %, fig8a 0.0044 / 0 %, fig8b 0.0067 / 0 %. As patches fig5, fig6b, fig7a and fig8b
-# were outside it (their far sea was a band of world above the patch's edge). Outside it still: boat
-# 0.0139 / 3.0 % (the hull) and tropical_shallows 0.0346 / 4.0 % (its caustics differ per pixel; Cycles
-# at 32 samples is itself 0.011 from Cycles at 512).
+# every sea but the underwater one reaches the horizon (#14 item 7) and the physical sky below the
+# horizon is what a calm sea reflects (look/sky_below.mirror_below_horizon): default 0.0071 / 1.2 %,
+# boat 0.0131 / 1.7 %, deck 0.0116 / 1.2 %, helicopter 0.0040 / 0 %, storm 0.0050 / 0 %, underwater
+# 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig5 0.0112 / 0.2 %, fig6a 0.0066 / 0 %, fig6b
+# 0.0075 / 0.2 %, fig7a 0.0130 / 0.2 %, fig7b 0.0092 / 0 %, fig8a 0.0044 / 0 %, fig8b 0.0068 / 0 %. With
+# the bare mirror the boat's hull was lit from below by the whole sky in EEVEE (3.0 %). Outside it
+# still: tropical_shallows 0.0345 / 4.0 % (its caustics differ per pixel; Cycles at 32 samples is
+# itself 0.011 from Cycles at 512).
 def _from_5_2(name, measured):
     """A scene EEVEE draws inside the bound from Blender 5.2 on; ``measured`` what 5.0 and 4.5 gave.
     In the default scene their screen-space reflection draws thin dark lines along the crests in
@@ -42,6 +42,7 @@ def _from_5_2(name, measured):
     "name",
     [
         _from_5_2("default", "5.0 0.0123 / 5.0 %, 4.5 0.0110 / 5.0 %"),
+        _from_5_2("boat", "5.0 0.0155 / 6.6 %, 4.5 0.0135 / 4.9 %"),
         _from_5_2("deck", "5.0 0.0165 / 6.6 %, 4.5 0.0147 / 5.4 %"),
         "helicopter",
         "storm",

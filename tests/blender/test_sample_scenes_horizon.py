@@ -7,6 +7,7 @@ from horizon_view import missing_sea
 
 from seawater_addon.blender.batch import scene_build
 from seawater_addon.blender.look import floor as floor_look
+from seawater_addon.blender.look import sky_below
 from seawater_addon.core import lod
 from seawater_addon.core.scene_file import load_scene
 
@@ -38,6 +39,8 @@ def test_a_sample_scene_s_sea_fills_every_pixel_below_its_horizon(built):
     spec, scene = built
     assert spec.sea.extent == "HORIZON"
     assert scene.camera.data.clip_end >= lod.horizon_distance(scene.camera.location.z)
+    # Below the horizon its physical sky is what a calm sea reflects (test_sky_below_horizon).
+    assert spec.sky["type"] != "PHYSICAL" or sky_below.CALM_SEA in scene.world.node_tree.nodes
     below, missing = missing_sea(scene, *spec.render["resolution"], margin_pixels=1.5)
     assert below > 0
     assert missing == 0, f"{missing} of {below} pixels below the horizon show no sea"

@@ -194,5 +194,5 @@ def _world(spec: SceneSpec):
     tex.sun_rotation = math.radians(spec.sun["azimuth"] + 90.0)
     nt.links.new(tex.outputs["Color"], bg.inputs["Color"])
     if spec.sea_enabled and spec.sea.extent == "HORIZON":  # a patch leaves the world below in view
-        sky_below.mirror_below_horizon(nt, tex)
+        sky_below.mirror_below_horizon(nt, tex, spec.shading["ior"])
     return world

@@ -15,12 +15,17 @@ from __future__ import annotations
 
 import bpy
 
+from ...node_library import node_groups
 from .. import compat
 from . import shading
 from .node_build import new_node
 
+expr, optics = node_groups.expr, node_groups.optics
+Sock = expr.Sock
+
 SKY = "SeaWater Sky Below"  # the copy of the world's sky, looked up along T
 MIRROR = "SeaWater Sky Mirror"  # the world's view direction with z >= 0 (mirror_below_horizon)
+CALM_SEA = "SeaWater Sky Calm Sea"  # the sky times F below the horizon (mirror_below_horizon)
 ADD = shading.SKY_BELOW  # Shader Sky Below + the sky's emission: EEVEE's output reads it
 RADIANCE, EMISSION = SKY + " Radiance", SKY + " Emission"
 _NODES = (SKY, RADIANCE, EMISSION, ADD)
@@ -31,7 +36,8 @@ _NODE_BASE = {p.identifier for p in bpy.types.ShaderNode.bl_rna.properties}
 def world_background(world):
     """(colour or Sky Texture node, strength) of a world the material can copy, or None: its
     World Output's surface is a Background whose strength is a constant and whose colour is a
-    constant or a Sky Texture with its default direction (or mirrored below the horizon)."""
+    constant or a Sky Texture with its default direction (or mirrored below the horizon, and
+    there weighted by F: :func:`mirror_below_horizon`)."""
     if world is None or not compat.renders_nodes(world):  # 4.5's colour-only world: not copied
         return None
     nt = world.node_tree
@@ -46,6 +52,8 @@ def world_background(world):
     if not color.links:
         return tuple(color.default_value), strength
     tex = color.links[0].from_node
+    if tex.name == CALM_SEA and tex.inputs[0].links:  # below the horizon only: T points up
+        tex = tex.inputs[0].links[0].from_node
     if tex.bl_idname != "ShaderNodeTexSky":
         return None
     # By identifier: 5.2 finds no input by name on a Sky Texture its tree has not yet updated.
@@ -55,26 +63,30 @@ def world_background(world):
     return tex, strength
 
 
-def mirror_below_horizon(nt, tex):
-    """Show the Sky Texture ``tex`` of the world tree ``nt`` below the horizon as it is above,
-    mirrored in the horizontal plane: what a sea to the horizon shows there. A physical sky is
-    dark below the horizon, and EEVEE reflects the world probe where a wave's back sends the
-    view ray down (Cycles' ray meets the next wave instead): the default scene as a horizon sea
-    drew dark lines along the crests, 0.015 darker than Cycles in its fifth sixth of rows, and
-    0.0055 with the mirror. Cycles' image moved by 0.0005. For a horizon sea's world only: past a
-    patch's edge the world below the horizon is in view."""
-    coords = new_node(nt, "ShaderNodeTexCoord")  # a world's Generated: the view direction
-    split = new_node(nt, "ShaderNodeSeparateXYZ")
-    up = new_node(nt, "ShaderNodeMath")
-    up.operation = "ABSOLUTE"
-    mirror = new_node(nt, "ShaderNodeCombineXYZ")
-    mirror.name = mirror.label = MIRROR
-    nt.links.new(coords.outputs["Generated"], split.inputs[0])
-    nt.links.new(split.outputs["X"], mirror.inputs["X"])
-    nt.links.new(split.outputs["Y"], mirror.inputs["Y"])
-    nt.links.new(split.outputs["Z"], up.inputs[0])
-    nt.links.new(up.outputs["Value"], mirror.inputs["Z"])
-    nt.links.new(mirror.outputs["Vector"], shading.input_socket(tex, "Vector"))
+def mirror_below_horizon(nt, tex, ior):
+    """Show the Sky Texture ``tex`` of the world tree ``nt`` below the horizon as a calm sea of
+    refractive index ``ior`` reflects it: the sky mirrored in the horizontal plane, times Schlick's
+    F (Eq. 4) at the angle the view ray meets the water. For a horizon sea's world only: past a
+    patch's edge the world below the horizon is in view.
+
+    Why: a physical sky is dark below the horizon, and EEVEE reflects the world probe where a
+    wave's back sends the view ray down (Cycles' ray meets the next wave instead); the default
+    scene drew dark lines along the crests, 0.015 darker than Cycles in its fifth sixth of rows.
+    The bare mirror fixed that (near the horizon F is ~1) but lit the boat's hull from below with
+    the zenith's full sky in EEVEE, whose diffuse light comes from the world: 3.0 % of blocks
+    apart at 160x90; with F, 1.7 %. Looking straight down F is F0, 0.020 at n = 1.333."""
+    b = expr.Builder(nt)
+    view = Sock(b, b.node("ShaderNodeTexCoord").outputs["Generated"], vector=True)  # a world's: the view direction
+    z = expr.dot(view, (0.0, 0.0, 1.0))
+    mirror = expr.combine(expr.dot(view, (1.0, 0.0, 0.0)), expr.dot(view, (0.0, 1.0, 0.0)), expr.absolute(z))
+    mirror.socket.node.name = mirror.socket.node.label = MIRROR
+    b.link(mirror.socket, shading.input_socket(tex, "Vector"))
+    f, _f0 = optics.fresnel(expr.absolute(z), 1.0, ior)
+    seen = expr.scale(Sock(b, tex.outputs["Color"], vector=True), expr.maximum(expr.greater(z, 0.0), f))
+    seen.socket.node.name = seen.socket.node.label = CALM_SEA
+    for link in list(tex.outputs["Color"].links):  # the Background it fed
+        if link.to_node != seen.socket.node:
+            b.link(seen.socket, link.to_socket)
 
 
 def show_sky(material, world) -> bool:

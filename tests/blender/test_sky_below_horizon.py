@@ -1,0 +1,67 @@
+"""Below the horizon a horizon sea's world is the sky a calm sea reflects (look/sky_below.py).
+
+Measured on the world alone (a camera and the sky), Cycles: the radiance a view ray meets
+at an angle below the horizon over the radiance at the same angle above it is Schlick's F at that
+angle, hand-derived with F0 = ((1.333 - 1) / (1.333 + 1))^2 = 0.02037:
+  10 degrees down: cos = sin(10 deg) = 0.17365, F = F0 + (1 - F0)(1 - 0.17365)^5 = 0.3982;
+  60 degrees down: F = F0 + (1 - F0)(1 - 0.86603)^5 = 0.02041.
+"""
+
+import math
+from pathlib import Path
+
+import pytest
+
+from seawater_addon.blender import compat
+from seawater_addon.blender.batch import render_setup, renderer
+from seawater_addon.blender.look import images, sky_below
+
+pytestmark = pytest.mark.render
+
+
+@pytest.fixture(scope="module")
+def world_only():
+    """A scene of a camera and a physical sky, mirrored as a horizon sea's scene file has it."""
+    import bpy
+
+    scene = bpy.data.scenes.new("sky below")
+    world = compat.new_world("sky below")
+    nt = world.node_tree
+    tex = nt.nodes.new("ShaderNodeTexSky")
+    compat.set_physical_sky(tex, 1.0, 0.25)
+    tex.sun_disc = False
+    nt.links.new(tex.outputs["Color"], nt.nodes["Background"].inputs["Color"])
+    sky_below.mirror_below_horizon(nt, tex, 1.333)
+    scene.world = world
+    cam = bpy.data.objects.new("sky below", bpy.data.cameras.new("sky below"))
+    scene.collection.objects.link(cam)
+    scene.camera = cam
+    cam.data.lens = 2000.0  # a view one degree wide: one direction, as near as F cares
+    render_setup.configure(scene, "CYCLES", samples=4, resolution=(2, 2), deterministic=True, file_format="EXR")
+    yield scene
+    bpy.data.scenes.remove(scene)
+    bpy.data.worlds.remove(world)
+
+
+def _radiance(scene, elevation_degrees, tmp_path):
+    # A camera looks down its -Z: pitched about X by 90 degrees plus the elevation.
+    scene.camera.rotation_mode = "XYZ"
+    scene.camera.rotation_euler = (math.radians(90.0 + elevation_degrees), 0.0, math.radians(-20.0))
+    path = Path(tmp_path) / f"sky_{elevation_degrees:+.0f}.exr"
+    renderer.render_still(scene, path)
+    return images.read_image(path)[..., :3].mean(axis=(0, 1))
+
+
+@pytest.mark.parametrize(("degrees", "fresnel"), [(10.0, 0.3982), (60.0, 0.02041)])
+def test_below_the_horizon_the_world_is_the_sky_times_schlick_s_f(world_only, tmp_path, degrees, fresnel):
+    above = _radiance(world_only, degrees, tmp_path)
+    below = _radiance(world_only, -degrees, tmp_path)
+    assert (above > 1e-4).all()
+    assert below / above == pytest.approx([fresnel] * 3, rel=0.01)
+
+
+def test_the_sky_seen_from_under_the_water_is_still_the_sky_texture(world_only):
+    """EEVEE's view from below copies the world's Sky Texture (the bent ray points up, where the
+    calm sea's weight is 1), so a horizon sea's world stays one it can copy."""
+    found = sky_below.world_background(world_only.world)
+    assert found is not None and found[0].bl_idname == "ShaderNodeTexSky"
