@@ -73,7 +73,7 @@ pytest: $(STAMP)
 	$(PY) -m pytest tests
 
 ## The suite on an older Blender (BLENDER=5.0 or 4.5): all but the orchestration tests, which
-## test our own process handling and take 6 of its 16 minutes (pytest.ini).
+## test our own process handling and take about a third of its 12 minutes (pytest.ini).
 pytest-older: $(STAMP)
 	$(PY) -m pytest tests -m "not orchestration"
 
