@@ -32,7 +32,7 @@ def test_the_next_process_appends_the_groups_the_first_built_and_draws_the_same_
     assert [p.name for p in cache.iterdir()] == [kept.name]  # no temporary file left behind
 
 
-def test_a_file_that_has_the_groups_appends_none(monkeypatch):
+def test_a_file_that_has_the_groups_appends_none():
     """Appending beside groups already here would make .001 copies of them."""
     import bpy
 
