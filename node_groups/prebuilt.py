@@ -67,10 +67,12 @@ def _blender() -> str:
     return "node-groups-" + ".".join(str(v) for v in bpy.app.version) + "-" + build
 
 
-def ours(bpy, built_here=False):
+def ours(built_here=False):
     """This file's own groups of the library (none linked from another file); with
     ``built_here`` only those this very source built (no older group, none an artist edited
     and saved under another version of the add-on)."""
+    import bpy
+
     groups = [g for g in bpy.data.node_groups if g.name.startswith(PREFIX) and g.library is None]
     return [g for g in groups if g.get(SOURCE_KEY) == digest()] if built_here else groups
 
@@ -81,7 +83,7 @@ def load() -> bool:
     import bpy
 
     p = path()
-    if p is None or not p.is_file() or ours(bpy):
+    if p is None or not p.is_file() or ours():
         return False
     try:
         # The stubs type load() as returning None; it is a context manager.
@@ -101,13 +103,14 @@ def store():
     import bpy
 
     p = path()
-    groups = ours(bpy, built_here=True)
+    groups = ours(built_here=True)
     if p is None or not groups:
         return
     tmp = None
     try:
         p.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=p.stem, suffix=".blend", dir=p.parent)
+        # Hidden, so that no other writer's clean-up below takes it for an old file.
+        fd, tmp = tempfile.mkstemp(prefix="." + p.stem, suffix=".blend", dir=p.parent)
         os.close(fd)
         bpy.data.libraries.write(tmp, set(groups), fake_user=True, compress=True)
         os.replace(tmp, p)

@@ -45,3 +45,23 @@ def test_a_file_that_has_the_groups_appends_none():
 def test_an_empty_setting_keeps_no_file(monkeypatch):
     monkeypatch.setenv(node_groups.prebuilt.ENV, "")
     assert node_groups.prebuilt.path() is None
+
+
+def test_only_groups_this_source_built_are_kept(tmp_path, monkeypatch):
+    """A library-named group this code did not build (one from an older add-on's file, or edited
+    by hand) never reaches the file another process appends."""
+    import bpy
+
+    monkeypatch.setenv(node_groups.prebuilt.ENV, str(tmp_path))
+    node_groups.surface.ensure()
+    name = node_groups.prebuilt.PREFIX + "Hand Made"
+    stranger = bpy.data.node_groups.new(name, "ShaderNodeTree")
+    try:
+        node_groups.prebuilt.store()
+        with bpy.data.libraries.load(str(node_groups.prebuilt.path())) as (src, _dst):
+            kept = list(src.node_groups)
+    finally:
+        bpy.data.node_groups.remove(stranger)
+    assert node_groups.surface.NAME in kept
+    assert name not in kept
+    assert [p.name for p in tmp_path.iterdir()] == [node_groups.prebuilt.path().name]
