@@ -63,8 +63,17 @@ def _sea_ops():
 
 @pytest.fixture
 def sea(scene):
+    """A sea under a Sky Texture world: every operator's poll passes (sky_below_horizon's needs one)."""
+    from seawater_addon.blender import compat
+
+    before, world = scene.world, compat.new_world("fuzz sky")
+    tex = world.node_tree.nodes.new("ShaderNodeTexSky")
+    world.node_tree.links.new(tex.outputs["Color"], world.node_tree.nodes["Background"].inputs["Color"])
+    scene.world = world
     bpy.ops.seawater.add_sea(extent="PATCH", resolution=8, waves=2)
-    return bpy.context.active_object
+    yield bpy.context.active_object
+    scene.world = before
+    bpy.data.worlds.remove(world)
 
 
 def test_every_operator_property_at_invalid_values(sea, reliability):

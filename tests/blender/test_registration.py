@@ -169,3 +169,35 @@ def test_buttons_say_why_they_are_greyed_out(scene):
         bpy.ops.seawater.update_sea()
     with pytest.raises(RuntimeError, match="The active object is not a sea"):
         bpy.ops.seawater.bake_sea()
+
+
+def test_lighting_panel_offers_the_sky_below_the_horizon(scene):
+    """Under a Sky Texture world: the mirror's button; once mirrored, what it shows and, after an
+    IOR edit, the button that matches it (look/sky_below.py, ui/ops_sky.py)."""
+    from seawater_addon.blender import compat
+    from seawater_addon.blender.look import shading, sky_below
+
+    mat = shading.sea_material()
+    obj = sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=8, waves=2), material=mat)
+    before, world = scene.world, compat.new_world("panel sky")
+    tex = world.node_tree.nodes.new("ShaderNodeTexSky")
+    world.node_tree.links.new(tex.outputs["Color"], world.node_tree.nodes["Background"].inputs["Color"])
+    scene.world = world
+
+    def drawn():
+        log = []
+        panels.SEAWATER_PT_lighting.draw(type("P", (), {"layout": Recorder(log)})(), Ctx(obj, scene))
+        return [entry for entry in log if entry[0] == "operator" and entry[1] == "seawater.sky_below_horizon"], [
+            text for kind, text in log if kind == "label" and text and "horizon" in text
+        ]
+
+    try:
+        assert drawn() == ([("operator", "seawater.sky_below_horizon")], [])
+        sky_below.mirror_below_horizon(world.node_tree, tex, 1.333)
+        ops, labels = drawn()
+        assert len(ops) == 1 and labels == ["Below the horizon: a calm sea's reflection (IOR 1.333)"]
+        shading.surface_node(mat).inputs["IOR"].default_value = 1.5
+        assert len(drawn()[0]) == 2  # Match the Sea's IOR, and The World's Own Sky
+    finally:
+        scene.world = before
+        bpy.data.worlds.remove(world)

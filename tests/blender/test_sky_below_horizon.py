@@ -19,19 +19,25 @@ from seawater_addon.blender.look import images, sky_below
 pytestmark = pytest.mark.render
 
 
+def _physical_sky(name):
+    """A world whose Background's colour is a physical Sky Texture (no sun disc): (world, texture)."""
+    world = compat.new_world(name)
+    nt = world.node_tree
+    tex = nt.nodes.new("ShaderNodeTexSky")
+    compat.set_physical_sky(tex, 1.0, 0.25)
+    tex.sun_disc = False
+    nt.links.new(tex.outputs["Color"], nt.nodes["Background"].inputs["Color"])
+    return world, tex
+
+
 @pytest.fixture(scope="module")
 def world_only():
     """A scene of a camera and a physical sky, mirrored as a horizon sea's scene file has it."""
     import bpy
 
     scene = bpy.data.scenes.new("sky below")
-    world = compat.new_world("sky below")
-    nt = world.node_tree
-    tex = nt.nodes.new("ShaderNodeTexSky")
-    compat.set_physical_sky(tex, 1.0, 0.25)
-    tex.sun_disc = False
-    nt.links.new(tex.outputs["Color"], nt.nodes["Background"].inputs["Color"])
-    sky_below.mirror_below_horizon(nt, tex, 1.333)
+    world, tex = _physical_sky("sky below")
+    sky_below.mirror_below_horizon(world.node_tree, tex, 1.333)
     scene.world = world
     cam = bpy.data.objects.new("sky below", bpy.data.cameras.new("sky below"))
     scene.collection.objects.link(cam)
@@ -65,3 +71,67 @@ def test_the_sky_seen_from_under_the_water_is_still_the_sky_texture(world_only):
     calm sea's weight is 1), so a horizon sea's world stays one it can copy."""
     found = sky_below.world_background(world_only.world)
     assert found is not None and found[0].bl_idname == "ShaderNodeTexSky"
+
+
+# The artist's path: the Lighting panel's operator mirrors the artist's own Sky Texture world with
+# the active sea's IOR. At n = 1.5, F0 = (0.5 / 2.5)^2 = 0.04:
+#   10 degrees down: F = 0.04 + 0.96 (1 - 0.17365)^5 = 0.04 + 0.96 x 0.38531 = 0.4099;
+#   60 degrees down: F = 0.04 + 0.96 (1 - 0.86603)^5 = 0.04004.
+@pytest.fixture
+def artist_sky(scene):
+    """The context scene with a sea of IOR 1.5 (made active) and a world of the artist's own: a
+    Sky Texture into the Background, as Blender's Sky Texture tutorial has it."""
+    import bpy
+
+    from seawater_addon.blender.look import shading
+
+    before = scene.world
+    scene.world, _tex = _physical_sky("artist's sky")
+    world = scene.world
+    assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+    shading.surface_node(bpy.context.active_object.active_material).inputs["IOR"].default_value = 1.5
+    yield world
+    scene.world = before
+    bpy.data.worlds.remove(world)
+
+
+def _links(nt):
+    return sorted(
+        (lk.from_node.name, lk.from_socket.identifier, lk.to_node.name, lk.to_socket.identifier) for lk in nt.links
+    )
+
+
+def test_the_panel_mirrors_the_artist_s_sky_with_the_sea_s_ior(artist_sky, world_only, tmp_path):
+    import bpy
+
+    nt = artist_sky.node_tree
+    plain = (_links(nt), len(nt.nodes))
+    assert bpy.ops.seawater.sky_below_horizon() == {"FINISHED"}
+    assert sky_below.calm_sea_ior(artist_sky) == pytest.approx(1.5)
+    # Rendered as the world alone (the sea is in the context scene, not in world_only's).
+    world_only.world, kept = artist_sky, world_only.world
+    try:
+        for degrees, fresnel in ((10.0, 0.4099), (60.0, 0.04004)):
+            ratio = _radiance(world_only, -degrees, tmp_path) / _radiance(world_only, degrees, tmp_path)
+            assert ratio == pytest.approx([fresnel] * 3, rel=0.01)
+    finally:
+        world_only.world = kept
+    # Again, after an IOR edit: the index is set, nothing is built twice.
+    mirrored = (_links(nt), len(nt.nodes))
+    assert bpy.ops.seawater.sky_below_horizon() == {"FINISHED"}
+    assert (_links(nt), len(nt.nodes)) == mirrored
+    # And back: the world's own sky, wired as the artist had it.
+    assert bpy.ops.seawater.sky_below_horizon(reflect=False) == {"FINISHED"}
+    assert (_links(nt), len(nt.nodes)) == plain
+    assert sky_below.calm_sea_ior(artist_sky) is None
+
+
+def test_a_plain_colour_world_is_not_mirrored(artist_sky):
+    """Blender's startup world is a constant colour, the same above and below: nothing to mirror."""
+    import bpy
+
+    nt = artist_sky.node_tree
+    nt.nodes.remove(next(n for n in nt.nodes if n.bl_idname == "ShaderNodeTexSky"))
+    assert not bpy.ops.seawater.sky_below_horizon.poll()
+    with pytest.raises(RuntimeError, match="not a Sky Texture"):
+        bpy.ops.seawater.sky_below_horizon()

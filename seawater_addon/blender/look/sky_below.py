@@ -26,6 +26,8 @@ Sock = expr.Sock
 SKY = "SeaWater Sky Below"  # the copy of the world's sky, looked up along T
 MIRROR = "SeaWater Sky Mirror"  # the world's view direction with z >= 0 (mirror_below_horizon)
 CALM_SEA = "SeaWater Sky Calm Sea"  # the sky times F below the horizon (mirror_below_horizon)
+CALM_SEA_IOR = "SeaWater Sky Calm Sea IOR"  # the sea's refractive index that F is Schlick's for
+CALM_SEA_FRAME = "SeaWater Sky Calm Sea Frame"  # holds every node mirror_below_horizon added
 ADD = shading.SKY_BELOW  # Shader Sky Below + the sky's emission: EEVEE's output reads it
 RADIANCE, EMISSION = SKY + " Radiance", SKY + " Emission"
 _NODES = (SKY, RADIANCE, EMISSION, ADD)
@@ -66,8 +68,9 @@ def world_background(world):
 def mirror_below_horizon(nt, tex, ior):
     """Show the Sky Texture ``tex`` of the world tree ``nt`` below the horizon as a calm sea of
     refractive index ``ior`` reflects it: the sky mirrored in the horizontal plane, times Schlick's
-    F (Eq. 4) at the angle the view ray meets the water. For a horizon sea's world only: past a
-    patch's edge the world below the horizon is in view.
+    F (Eq. 4) at the angle the view ray meets the water. For a horizon sea's world: past a patch's
+    edge the world below the horizon is in view. Run again on a mirrored world, it sets the index
+    and builds nothing (:func:`calm_sea_ior`, :func:`unmirror`).
 
     Why: a physical sky is dark below the horizon, and EEVEE reflects the world probe where a
     wave's back sends the view ray down (Cycles' ray meets the next wave instead); the default
@@ -75,18 +78,65 @@ def mirror_below_horizon(nt, tex, ior):
     The bare mirror fixed that (near the horizon F is ~1) but lit the boat's hull from below with
     the zenith's full sky in EEVEE, whose diffuse light comes from the world: 3.0 % of blocks
     apart at 160x90; with F, 1.7 %. Looking straight down F is F0, 0.020 at n = 1.333."""
-    b = expr.Builder(nt)
+    if CALM_SEA in nt.nodes:
+        if CALM_SEA_IOR in nt.nodes:  # one mirrored before the index was a node keeps 1.333
+            nt.nodes[CALM_SEA_IOR].outputs[0].default_value = ior
+        return
+    before = {n.name for n in nt.nodes}
+    b = expr.Builder(nt, x0=tex.location.x - 1000.0)
     view = Sock(b, b.node("ShaderNodeTexCoord").outputs["Generated"], vector=True)  # a world's: the view direction
     z = expr.dot(view, (0.0, 0.0, 1.0))
     mirror = expr.combine(expr.dot(view, (1.0, 0.0, 0.0)), expr.dot(view, (0.0, 1.0, 0.0)), expr.absolute(z))
     mirror.socket.node.name = mirror.socket.node.label = MIRROR
     b.link(mirror.socket, shading.input_socket(tex, "Vector"))
-    f, _f0 = optics.fresnel(expr.absolute(z), 1.0, ior)
+    n = b.node("ShaderNodeValue")
+    n.name, n.label = CALM_SEA_IOR, "Sea IOR"
+    n.outputs[0].default_value = ior
+    f, _f0 = optics.fresnel(expr.absolute(z), 1.0, Sock(b, n.outputs[0]))
     seen = expr.scale(Sock(b, tex.outputs["Color"], vector=True), expr.maximum(expr.greater(z, 0.0), f))
     seen.socket.node.name = seen.socket.node.label = CALM_SEA
     for link in list(tex.outputs["Color"].links):  # the Background it fed
         if link.to_node != seen.socket.node:
             b.link(seen.socket, link.to_socket)
+    frame = nt.nodes.new("NodeFrame")  # what unmirror takes away, and the artist sees as one
+    frame.name, frame.label = CALM_SEA_FRAME, "SeaWater: the sky below the horizon as a calm sea reflects it"
+    for node in [n for n in nt.nodes if n.name not in before and n != frame]:
+        node.parent = frame
+
+
+def is_mirrored(world):
+    return world is not None and world.node_tree is not None and CALM_SEA in world.node_tree.nodes
+
+
+def calm_sea_ior(world):
+    """The refractive index the world's sky is mirrored with below the horizon, or None where
+    it is not (:func:`mirror_below_horizon`)."""
+    if world is None or world.node_tree is None or CALM_SEA_IOR not in world.node_tree.nodes:
+        return None
+    return world.node_tree.nodes[CALM_SEA_IOR].outputs[0].default_value
+
+
+def sky_texture(world):
+    """The world's Sky Texture where :func:`mirror_below_horizon` can mirror it (or has), else None."""
+    found = world_background(world)
+    return None if found is None or isinstance(found[0], tuple) else found[0]
+
+
+def unmirror(nt):
+    """Undo :func:`mirror_below_horizon`: the Sky Texture feeds what the calm sea fed, looked up
+    along the view direction again, and the nodes it added are gone. False where there were none."""
+    seen, frame = nt.nodes.get(CALM_SEA), nt.nodes.get(CALM_SEA_FRAME)
+    if seen is None or frame is None:
+        return False
+    tex = seen.inputs[0].links[0].from_node if seen.inputs[0].links else None
+    targets = [link.to_socket for link in seen.outputs[0].links]
+    for node in [n for n in nt.nodes if n.parent == frame]:
+        nt.nodes.remove(node)
+    nt.nodes.remove(frame)
+    if tex is not None:
+        for socket in targets:
+            nt.links.new(tex.outputs["Color"], socket)
+    return True
 
 
 def show_sky(material, world) -> bool:

@@ -9,7 +9,7 @@ from ...core.params import SEA_SPECS, ParameterError
 from ...core.waves import band_warning
 from ...node_library import node_groups
 from .. import compat
-from ..look import shading
+from ..look import shading, sky_below
 from ..sea import camera_follow, floating, sea_bake, sea_object, sun_link
 
 
@@ -190,6 +190,28 @@ class SEAWATER_PT_lighting(_SeaWaterPanel, bpy.types.Panel):
             layout.prop(sun.data, "angle", text="Angular Size")
             layout.prop(sun.data, "energy", text="Irradiance")
         layout.prop(scene, "world", text="Sky")
+        _draw_sky_below(layout, context)
+
+
+def _draw_sky_below(layout, context):
+    """The world's sky below the horizon: its own, or as the sea reflects it (ops_sky)."""
+    world = context.scene.world
+    if sky_below.sky_texture(world) is None:
+        return
+    op = "seawater.sky_below_horizon"
+    if not sky_below.is_mirrored(world):
+        layout.operator(op, icon="MOD_MIRROR").reflect = True
+        return
+    ior = sky_below.calm_sea_ior(world)
+    text = "Below the horizon: a calm sea's reflection" + (f" (IOR {ior:.3f})" if ior else "")
+    layout.label(text=text, icon="MOD_MIRROR")
+    row = layout.row(align=True)
+    sea = context.active_object
+    group = shading.surface_node(sea.active_material) if sea_object.is_sea(sea) else None
+    sea_ior = group.inputs["IOR"].default_value if group is not None and "IOR" in group.inputs else None
+    if ior is not None and sea_ior is not None and abs(sea_ior - ior) > 1e-6:
+        row.operator(op, text="Match the Sea's IOR").reflect = True
+    row.operator(op, text="The World's Own Sky").reflect = False
 
 
 class SEAWATER_PT_render(_SeaWaterPanel, bpy.types.Panel):

@@ -6,9 +6,9 @@ from __future__ import annotations
 import bpy
 
 from ..sea import caustics_floor, derive, fast_playback
-from . import ops_bake, ops_normal_map, ops_presets, ops_render, ops_sea, panels, props
+from . import ops_bake, ops_normal_map, ops_presets, ops_render, ops_sea, ops_sky, panels, props
 
-MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, panels)
+MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, ops_sky, panels)
 # Work that only runs with the add-on: fast viewport playback and floor caustics per frame,
 # and rebuilding older node groups when a file loads.
 HANDLERS = (
