@@ -27,7 +27,7 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 14  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 15  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
@@ -42,6 +42,7 @@ VERSION = 14  # 5: Shader Through Volume and Volume outputs (Cycles depth colour
 # 13: Shader Sky Below and Sky Weight: EEVEE's view of the sky through Snell's window, looked up
 #     along the bent ray by the material (look/sky_below.py) instead of refracted unbent
 # 14: EEVEE's known floor takes the sky as it comes through the surface (Snell's window, Fresnel)
+# 15: the foam is Lambertian (it was Oren-Nayar at roughness 1, which only Cycles draws)
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -192,7 +193,10 @@ def _build(tree):
     d = 20
     glossy = _shader(b, "ShaderNodeBsdfGlossy", d, Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0, Normal=N)
     glossy.distribution = "SHARP" if "SHARP" in _enum(glossy, "distribution") else "GGX"
-    foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=1.0, Normal=N_geo)
+    # Lambertian, as ocean optics treats whitecaps (Koepke 1984; Gordon and Wang 1994). A rough
+    # Diffuse BSDF is Oren-Nayar in Cycles and Lambert in EEVEE: at roughness 1 Cycles drew the
+    # default scene's foam near the camera, seen towards the sun, at 0.38 of EEVEE's.
+    foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=0.0, Normal=N_geo)
     b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
 
     def surface_shader(refraction_color, under, floor_plane=False, sky_below=False):
