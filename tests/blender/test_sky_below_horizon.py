@@ -126,6 +126,28 @@ def test_the_panel_mirrors_the_artist_s_sky_with_the_sea_s_ior(artist_sky, world
     assert sky_below.calm_sea_ior(artist_sky) is None
 
 
+def test_add_sea_points_an_artist_to_the_mirror(capfd):
+    """Add Sea under a Sky Texture world says where the mirror is; it never edits the world itself."""
+    import bpy
+
+    scene = bpy.context.scene
+    before, (world, _tex) = scene.world, _physical_sky("hinted sky")
+    scene.world, objects = world, set(scene.objects)
+    try:
+        links = len(world.node_tree.links)
+        assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+        assert "Lighting > Reflect the Sky Below the Horizon" in capfd.readouterr().out
+        assert len(world.node_tree.links) == links and not sky_below.is_mirrored(world)
+        assert bpy.ops.seawater.sky_below_horizon() == {"FINISHED"}
+        assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+        assert "Reflect the Sky" not in capfd.readouterr().out  # mirrored already
+    finally:
+        for obj in set(scene.objects) - objects:
+            bpy.data.objects.remove(obj)
+        scene.world = before
+        bpy.data.worlds.remove(world)
+
+
 def test_a_plain_colour_world_is_not_mirrored(artist_sky):
     """Blender's startup world is a constant colour, the same above and below: nothing to mirror."""
     import bpy

@@ -7,6 +7,7 @@ from ...core.params import SEA, ParameterError, SeaParams
 from ..batch import render_setup
 from ..look import shading
 from ..sea import camera_follow, derive, floating, sea_object, sun_link
+from . import ops_sky
 from .props import blender_property
 
 
@@ -75,6 +76,8 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
         else:
             settings.sun = sun  # its update wires every sea material of the scene
         notes += [f"turned on {what}" for what in render_setup.enable_preview(scene)]
+        if params.extent == "HORIZON" and ops_sky.offers_mirror(scene.world):
+            notes.append(f"Lighting > {ops_sky.LABEL} shows the world's Sky Texture there as the sea reflects it")
         for o in context.selected_objects:
             o.select_set(False)
         obj.select_set(True)

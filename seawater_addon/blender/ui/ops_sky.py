@@ -6,6 +6,13 @@ import bpy
 from ..look import shading, sky_below
 from ..sea import sea_object
 
+LABEL = "Reflect the Sky Below the Horizon"
+
+
+def offers_mirror(world):
+    """Whether ``world`` is a Sky Texture world the operator can mirror and has not."""
+    return sky_below.sky_texture(world) is not None and not sky_below.is_mirrored(world) and world.library is None
+
 
 class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator):
     """Show the world's Sky Texture below the horizon as a calm sea of the active sea's IOR
@@ -13,7 +20,7 @@ class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator
     give the world its own sky back"""
 
     bl_idname = "seawater.sky_below_horizon"
-    bl_label = "Reflect the Sky Below the Horizon"
+    bl_label = LABEL
     bl_options = {"REGISTER", "UNDO"}
 
     reflect: bpy.props.BoolProperty(
