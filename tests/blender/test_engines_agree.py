@@ -3,7 +3,7 @@
 Metric: mean absolute difference of the 8-bit PNGs (display values 0..1), and the share of
 5x5-pixel blocks whose mean differs by more than 0.05 in any channel (blocks average out
 the engines' different sampling noise). Measured here at 160x90, EEVEE 4 / Cycles 32
-samples on the default scene: mean 0.0071, blocks over 0.05: 1.2 %. The bounds
+samples on the default scene: mean 0.0068, blocks over 0.05: 0.9 %. The bounds
 (core/agreement.py) are about twice that.
 """
 
@@ -22,8 +22,8 @@ pytestmark = pytest.mark.render
 
 # The sample scenes inside the bound today, measured at 160x90, EEVEE 4 / Cycles 32 samples, since
 # every sea but the underwater one reaches the horizon (#14 item 7) and the physical sky below the
-# horizon is what a calm sea reflects (look/sky_below.mirror_below_horizon): default 0.0071 / 1.2 %,
-# boat 0.0131 / 1.7 %, deck 0.0116 / 1.2 %, helicopter 0.0040 / 0 %, storm 0.0050 / 0 %, underwater
+# horizon is what a calm sea reflects (look/sky_below.mirror_below_horizon), the foam Lambertian: default 0.0068 / 0.9 %,
+# boat 0.0131 / 1.7 %, deck 0.0116 / 1.2 %, helicopter 0.0040 / 0 %, storm 0.0047 / 0 %, underwater
 # 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig5 0.0112 / 0.2 %, fig6a 0.0066 / 0 %, fig6b
 # 0.0075 / 0.2 %, fig7a 0.0130 / 0.2 %, fig7b 0.0092 / 0 %, fig8a 0.0044 / 0 %, fig8b 0.0068 / 0 %. With
 # the bare mirror the boat's hull was lit from below by the whole sky in EEVEE (3.0 %). Outside it
