@@ -21,14 +21,14 @@ pytestmark = pytest.mark.render
 
 
 # The sample scenes inside the bound today, measured at 160x90, EEVEE 4 / Cycles 32 samples, since
-# every sea but the underwater one reaches the horizon (#14 item 7) and the physical sky below the
-# horizon is what a calm sea reflects (look/sky_below.mirror_below_horizon), the foam Lambertian: default 0.0068 / 0.9 %,
-# boat 0.0131 / 1.7 %, deck 0.0116 / 1.2 %, helicopter 0.0040 / 0 %, storm 0.0047 / 0 %, underwater
-# 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig5 0.0112 / 0.2 %, fig6a 0.0066 / 0 %, fig6b
-# 0.0075 / 0.2 %, fig7a 0.0130 / 0.2 %, fig7b 0.0092 / 0 %, fig8a 0.0044 / 0 %, fig8b 0.0068 / 0 %. With
-# the bare mirror the boat's hull was lit from below by the whole sky in EEVEE (3.0 %). Outside it
-# still: tropical_shallows 0.0345 / 4.0 % (its caustics differ per pixel; Cycles at 32 samples is
-# itself 0.011 from Cycles at 512).
+# every sea but the underwater one reaches the horizon (#14 item 7), the physical sky below the
+# horizon is what a calm sea reflects (look/sky_below.mirror_below_horizon) and the foam is
+# Lambertian: default 0.0068 / 0.9 %, boat 0.0131 / 1.7 %, deck 0.0116 / 1.2 %, helicopter 0.0040 /
+# 0 %, storm 0.0047 / 0 %, underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig5
+# 0.0112 / 0.2 %, fig6a 0.0066 / 0 %, fig6b 0.0075 / 0.2 %, fig7a 0.0130 / 0.2 %, fig7b 0.0092 / 0 %,
+# fig8a 0.0044 / 0 %, fig8b 0.0068 / 0 %. With the bare mirror the boat's hull was lit from below by
+# the whole sky in EEVEE (3.0 %). Outside it still: tropical_shallows 0.0345 / 4.0 % (its caustics
+# differ per pixel; Cycles at 32 samples is itself 0.011 from Cycles at 512).
 def _from_5_2(name, measured):
     """A scene EEVEE draws inside the bound from Blender 5.2 on; ``measured`` what 5.0 and 4.5 gave.
     In the default scene their screen-space reflection draws thin dark lines along the crests in
