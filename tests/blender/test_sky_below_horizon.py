@@ -157,3 +157,19 @@ def test_a_plain_colour_world_is_not_mirrored(artist_sky):
     assert not bpy.ops.seawater.sky_below_horizon.poll()
     with pytest.raises(RuntimeError, match="not a Sky Texture"):
         bpy.ops.seawater.sky_below_horizon()
+
+
+def test_a_mirror_from_before_its_frame_is_left_alone(artist_sky):
+    """A world mirrored before the mirror kept its IOR node and frame (session 19's scene files)
+    can be neither set nor undone node by node: the operator says so and changes nothing."""
+    import bpy
+
+    nt = artist_sky.node_tree
+    sky_below.mirror_below_horizon(nt, next(n for n in nt.nodes if n.bl_idname == "ShaderNodeTexSky"), 1.333)
+    nt.nodes.remove(nt.nodes[sky_below.CALM_SEA_IOR])
+    nt.nodes.remove(nt.nodes[sky_below.CALM_SEA_FRAME])
+    before = (_links(nt), len(nt.nodes))
+    for reflect in (True, False):
+        with pytest.raises(RuntimeError, match="older Sea Water"):
+            bpy.ops.seawater.sky_below_horizon(reflect=reflect)
+    assert (_links(nt), len(nt.nodes)) == before

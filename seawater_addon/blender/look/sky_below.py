@@ -105,6 +105,7 @@ def mirror_below_horizon(nt, tex, ior):
 
 
 def is_mirrored(world):
+    """Whether the world's sky is mirrored below the horizon (by :func:`mirror_below_horizon`)."""
     return world is not None and world.node_tree is not None and CALM_SEA in world.node_tree.nodes
 
 

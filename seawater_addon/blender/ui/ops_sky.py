@@ -44,6 +44,10 @@ class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator
 
     def execute(self, context):
         world, sea = context.scene.world, context.active_object
+        older = sky_below.is_mirrored(world) and sky_below.calm_sea_ior(world) is None
+        if older:  # mirrored before the mirror had its frame and IOR node: nothing to set or undo
+            self.report({"ERROR"}, f"{world.name}'s mirror was built by an older Sea Water: delete its nodes first")
+            return {"CANCELLED"}
         if not self.reflect:
             if not sky_below.unmirror(world.node_tree):
                 self.report({"INFO"}, f"{world.name} already shows its own sky below the horizon")
@@ -55,9 +59,6 @@ class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator
             self.report({"ERROR"}, f"{sea.name} has no sea material to take the IOR from")
             return {"CANCELLED"}
         ior = group.inputs["IOR"].default_value
-        if sky_below.is_mirrored(world) and sky_below.calm_sea_ior(world) is None:
-            self.report({"ERROR"}, f"{world.name}'s mirror was built by an older Sea Water: delete its nodes first")
-            return {"CANCELLED"}
         sky_below.mirror_below_horizon(world.node_tree, sky_below.sky_texture(world), ior)
         msg = f"Below the horizon {world.name} shows its sky as a calm sea of IOR {ior:.3f} reflects it"
         if sea.seawater.extent != "HORIZON":  # pyright: ignore[reportAttributeAccessIssue]  registered by props
