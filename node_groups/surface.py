@@ -195,7 +195,8 @@ def _build(tree):
     glossy.distribution = "SHARP" if "SHARP" in _enum(glossy, "distribution") else "GGX"
     # Lambertian, as ocean optics treats whitecaps (Koepke 1984; Gordon and Wang 1994). A rough
     # Diffuse BSDF is Oren-Nayar in Cycles and Lambert in EEVEE: at roughness 1 Cycles drew the
-    # default scene's foam near the camera, seen towards the sun, at 0.38 of EEVEE's.
+    # light of the default scene's foam near the camera, seen towards the sun, at 0.34-0.55 of
+    # EEVEE's (red to blue).
     foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=0.0, Normal=N_geo)
     b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
 

@@ -4,8 +4,9 @@ Ocean optics treats whitecaps as Lambertian (Koepke 1984, Appl. Opt. 23, 1816; G
 1994, Appl. Opt. 33, 7754). A flat sea wholly covered in foam, under a sun 30 degrees up and a
 black sky, seen looking towards the sun (where a rough, Oren-Nayar lobe differs most from
 Lambert's), then has the radiance rho E cos(60 deg) / pi: hand-derived, rho the foam colour and E
-the sun's irradiance (times its colour). Before, the foam was a Diffuse BSDF of roughness 1: Oren-Nayar in Cycles,
-Lambert in EEVEE; the default scene's foam near the camera came out at 0.38 of EEVEE's in Cycles.
+the sun's irradiance (times its colour). Before, the foam was a Diffuse BSDF of roughness 1:
+Oren-Nayar in Cycles, Lambert in EEVEE; the default scene's foam near the camera added 0.34-0.55
+of EEVEE's light in Cycles (red to blue).
 """
 
 import math
