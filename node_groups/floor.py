@@ -17,7 +17,7 @@ without tracing screen-space rays that would leave the frame.
 
 from __future__ import annotations
 
-from . import expr, optics
+from . import expr, optics, surface
 from .expr import Sock, maximum
 from .groups import ensure_tree
 
@@ -56,10 +56,19 @@ def _build(tree):
 
 
 HIT_NAME = "SeaWater Floor Hit"
-HIT_VERSION = 1
+HIT_VERSION = 2  # 2: the ray is refracted by the surface's shading normal, the detail map's included
 # The IOR stays water's: a driver from the sea material's own IOR would be a dependency cycle, and
 # the point moves by 3.5 mm per metre of depth for an IOR 0.01 off (30 degrees from nadir).
-HIT_INPUTS = (("IOR", "FLOAT", 1.333, 1.0, 4.0), ("Floor Level", "FLOAT", -4.0, -1e6, 1e6))
+HIT_INPUTS = (
+    ("IOR", "FLOAT", 1.333, 1.0, 4.0),
+    ("Floor Level", "FLOAT", -4.0, -1e6, 1e6),
+    # surface.NORMAL_INPUTS, fed as the surface group's are (look/floor.py: link_floor_hit);
+    # unlinked, the interpolated normal alone
+    ("Normal", "VECTOR", (0.0, 0.0, 0.0)),
+    ("Use Normal Map", "FLOAT", 0.0, 0.0, 1.0),
+    ("Detail Lost", "FLOAT", 0.0, 0.0, 1.0),
+    ("Far Slope", "VECTOR", (0.0, 0.0, 0.0)),
+)
 HIT_OUTPUTS = (("Position", "VECTOR"),)
 
 
@@ -78,11 +87,14 @@ def _build_hit(tree):
     b = expr.Builder(tree)
     gin = b.node("NodeGroupInput", depth=0)
     geo = b.node("ShaderNodeNewGeometry", depth=0)
-    P = Sock(b, geo.outputs["Position"], vector=True)
-    V = Sock(b, geo.outputs["Incoming"], vector=True)
-    # the geometric normal: the detail map's normals are left out of where the floor is looked up
-    N = expr.normalize(Sock(b, geo.outputs["Normal"], vector=True))
-    T, _tir = optics.refract(expr.scale(V, -1.0), N, 1.0, Sock(b, gin.outputs["IOR"]))
-    hit = floor_hit(P, T, Sock(b, gin.outputs["Floor Level"]))
+
+    def inp(name, vector=False):
+        return Sock(b, gin.outputs[name], vector=vector)
+
+    # The normal Cycles' refraction rays leave by: with the detail map's the floor seen through
+    # small waves is broken up as in Cycles (tropical_shallows at 640x360: docs/light-model.md).
+    N, _N_geo, V = surface.shading_normal(b, geo, inp)
+    T, _tir = optics.refract(expr.scale(V, -1.0), N, 1.0, inp("IOR"))
+    hit = floor_hit(Sock(b, geo.outputs["Position"], vector=True), T, inp("Floor Level"))
     gout = b.node("NodeGroupOutput", depth=b.depth(hit) + 1)
     b.link(hit.socket, gout.inputs["Position"])

@@ -98,6 +98,36 @@ def ensure():
     return ensure_tree(NAME, "ShaderNodeTree", VERSION, INPUTS, OUTPUTS, _build)
 
 
+# The inputs shading_normal reads: a group that takes them draws the surface's own normal.
+NORMAL_INPUTS = ("Normal", "Use Normal Map", "Detail Lost", "Far Slope")
+
+
+def shading_normal(b, geo, inp):
+    """The normal the surface shades with, from a Geometry node and the group's NORMAL_INPUTS
+    (``inp(name, vector)`` gives them): (N, the interpolated normal, the view vector). The floor
+    EEVEE looks up through the surface (node_groups/floor.py) is refracted by this same normal,
+    the detail map's included, as Cycles' rays are."""
+    N_geo = Sock(b, geo.outputs["Normal"], vector=True)
+    V = Sock(b, geo.outputs["Incoming"], vector=True)
+    # Where pixels are wider than the detail map's shorter waves (the share Detail Lost of its slope
+    # variance), the map's slopes shrink by sqrt(1 - lost) and the lost variance joins m^2.
+    use_map = inp("Use Normal Map")
+    lost = clamp(inp("Detail Lost"), 0.0, 1.0)
+    # The geometric normal, turned to the viewer, keeps every mirror direction above the surface;
+    # the shading normals are turned to its side too (from under the water the viewer is on the
+    # back side, and the engines differ in which normals they flip there).
+    Ng = normalize(Sock(b, geo.outputs["True Normal"], vector=True))
+    Ng = scale(Ng, 2.0 * greater(dot(Ng, V), 0.0) - 1.0)
+
+    def facing(v):
+        return scale(v, 2.0 * greater(dot(v, Ng), 0.0) - 1.0)
+
+    # The far waves' slope tilts both normals (a height field's normal is (-dH/dx, -dH/dy, 1)).
+    far = inp("Far Slope", True)
+    N_shading = normalize(vmix(facing(N_geo - far), facing(inp("Normal", True) - far), use_map * sqrt(1.0 - lost)))
+    return optics.valid_reflection_normal(Ng, V, N_shading), N_geo, V
+
+
 def _pair(b, node, first, second):
     """Link two shaders into a Mix/Add Shader's two shader inputs (same name, two ids)."""
     b.link(first, expr.input_socket(node, "Shader"))
@@ -123,25 +153,9 @@ def _build(tree):
         return Sock(b, gin.outputs[name], vector=vector)
 
     geo = b.node("ShaderNodeNewGeometry", depth=0)
-    N_geo = Sock(b, geo.outputs["Normal"], vector=True)
-    V = Sock(b, geo.outputs["Incoming"], vector=True)
-    # Where pixels are wider than the detail map's shorter waves (the share Detail Lost of its slope
-    # variance), the map's slopes shrink by sqrt(1 - lost) and the lost variance joins m^2 below.
+    N, N_geo, V = shading_normal(b, geo, inp)
     use_map = inp("Use Normal Map")
     lost = clamp(inp("Detail Lost"), 0.0, 1.0)
-    # The geometric normal, turned to the viewer, keeps every mirror direction above the surface;
-    # the shading normals are turned to its side too (from under the water the viewer is on the
-    # back side, and the engines differ in which normals they flip there).
-    Ng = normalize(Sock(b, geo.outputs["True Normal"], vector=True))
-    Ng = scale(Ng, 2.0 * greater(dot(Ng, V), 0.0) - 1.0)
-
-    def facing(v):
-        return scale(v, 2.0 * greater(dot(v, Ng), 0.0) - 1.0)
-
-    # The far waves' slope tilts both normals (a height field's normal is (-dH/dx, -dH/dy, 1)).
-    far = inp("Far Slope", True)
-    N_shading = normalize(vmix(facing(N_geo - far), facing(inp("Normal", True) - far), use_map * sqrt(1.0 - lost)))
-    N = optics.valid_reflection_normal(Ng, V, N_shading)
     I = scale(V, -1.0)
     L = normalize(inp("Sun Direction", True))
     ior = inp("IOR")

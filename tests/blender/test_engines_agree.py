@@ -27,8 +27,8 @@ pytestmark = pytest.mark.render
 # 0 %, storm 0.0047 / 0 %, underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig5
 # 0.0112 / 0.2 %, fig6a 0.0066 / 0 %, fig6b 0.0075 / 0.2 %, fig7a 0.0130 / 0.2 %, fig7b 0.0092 / 0 %,
 # fig8a 0.0044 / 0 %, fig8b 0.0068 / 0 %. With the bare mirror the boat's hull was lit from below by
-# the whole sky in EEVEE (3.0 %). Outside it still: tropical_shallows 0.0345 / 4.0 % (its caustics
-# differ per pixel; Cycles at 32 samples is itself 0.011 from Cycles at 512).
+# the whole sky in EEVEE (3.0 %). tropical_shallows (session 21: EEVEE's floor refracted by the detail
+# map as Cycles' is, node_groups/floor.py) 0.0106 / 0 % at 16 / 64 samples (SAMPLES; 4.5 0.0119 / 0 %).
 def _from_5_2(name, measured):
     """A scene EEVEE draws inside the bound from Blender 5.2 on; ``measured`` what 5.0 and 4.5 gave.
     In the default scene their screen-space reflection draws thin dark lines along the crests in
@@ -36,6 +36,12 @@ def _from_5_2(name, measured):
     not (gone with EEVEE's ray tracing off; docs/light-model.md); 5.2 falls back to the world."""
     reason = f"EEVEE before 5.2 is outside the bound here: {measured}"
     return pytest.param(name, marks=pytest.mark.skipif(compat.VERSION < (5, 2, 0), reason=reason))
+
+
+# (EEVEE, Cycles) samples. A floor's caustics seen through the waves are a pattern finer than these
+# pixels: EEVEE's 4 samples alias it (0.0181 from Cycles at 128 samples), 16 converge (0.0091); Cycles
+# at 32 is itself 0.0114 from 128 (at 16 / 32, 5.2 gave 0.0133, 5.0 0.0130 and 4.5 0.0151).
+SAMPLES = {"tropical_shallows": (16, 64)}
 
 
 @pytest.mark.parametrize(
@@ -56,6 +62,7 @@ def _from_5_2(name, measured):
         "fig7b_refraction",
         "fig8a_no_normal_map",
         _from_5_2("fig8b_normal_map", "5.0 0.0091 / 2.1 %, 4.5 inside"),
+        "tropical_shallows",
     ],
 )
 def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
@@ -66,7 +73,7 @@ def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
     scene = scene_build.build_scene(spec)
     px = {}
     try:
-        for engine, samples in (("EEVEE", 4), ("CYCLES", 32)):
+        for engine, samples in zip(("EEVEE", "CYCLES"), SAMPLES.get(name, (4, 32)), strict=True):
             render_setup.configure(scene, engine, samples=samples, resolution=(160, 90), deterministic=True)
             path = Path(tmp_path) / f"{engine}.png"
             renderer.render_still(scene, path)

@@ -16,6 +16,10 @@ from . import shading
 from .node_build import new_node
 
 GROUP_NODE = "SeaWater Floor"
+# The floor material's caustics (sea/caustics_floor.attach): its first texture, taps and blend
+FLOOR_CAUSTICS, FLOOR_TAPS, FLOOR_BLEND = "Caustics", "Caustics Taps", "Caustics Bilinear"
+# A sea material's lookup of the floor's caustics (show_floor)
+CAUSTICS, CAUSTICS_TAPS, CAUSTICS_BLEND = "Floor Caustics", "Floor Caustics Taps", "Floor Caustics Bilinear"
 
 
 def floor_node(material):
@@ -96,7 +100,7 @@ def show_floor(sea, floor_obj):
     albedo.outputs["Color"].default_value = tuple(ground_node.inputs["Albedo"].default_value)
     albedo.location = (150, -650)
     color = albedo.outputs["Color"]
-    caustics = ground.node_tree.nodes.get("Caustics")
+    caustics = ground.node_tree.nodes.get(FLOOR_CAUSTICS)
     if caustics is not None:  # the same image at the same place: floor point - floor origin
         local = new_node(nt, "ShaderNodeVectorMath")
         local.operation = "SUBTRACT"
@@ -104,22 +108,41 @@ def show_floor(sea, floor_obj):
         nt.links.new(hit.outputs["Position"], local.inputs[0])
         for axis, channel in enumerate(("LOC_X", "LOC_Y", "LOC_Z")):
             _transform_driver(local.inputs[1], axis, floor_obj, channel)
-        ground_mapping = caustics.inputs["Vector"].links[0].from_node
+        taps = ground.node_tree.nodes.get(FLOOR_TAPS)  # a floor from before reads it in one lookup
+        ground_mapping = (taps or caustics).inputs["Vector"].links[0].from_node
         mapping = new_node(nt, "ShaderNodeMapping")
         mapping.location = (150, -900)
         for name in ("Location", "Scale"):
             mapping.inputs[name].default_value = ground_mapping.inputs[name].default_value
-        tex = new_node(nt, "ShaderNodeTexImage")
-        tex.name = "Floor Caustics"
-        tex.image, tex.extension = caustics.image, caustics.extension
-        tex.location = (300, -900)
         nt.links.new(local.outputs["Vector"], mapping.inputs["Vector"])
-        nt.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
+        # Read as Cycles reads the floor's (bilinear, no mipmaps): through the detail map the
+        # point jumps between pixels, and a mip level chosen by those jumps blurred the pattern
+        # (tropical_shallows at 640x360: 0.012-0.016 brighter, docs/light-model.md).
+        seen = shading.bilinear_lookup(
+            nt, mapping.outputs["Vector"], (300, -900), CAUSTICS_TAPS, CAUSTICS_BLEND, CAUSTICS, caustics.image
+        )
         lit = new_node(nt, "ShaderNodeVectorMath")
         lit.operation = "MULTIPLY"
-        lit.location = (450, -700)
+        lit.location = (750, -700)
         nt.links.new(color, lit.inputs[0])
-        nt.links.new(tex.outputs["Color"], lit.inputs[1])
+        nt.links.new(seen, lit.inputs[1])
         color = lit.outputs["Vector"]
     nt.links.new(color, surface.inputs["Floor Color"])
     surface.inputs["Floor Plane"].default_value = 1.0
+    shading.link_floor_hit(water)
+
+
+def upgrade_caustics_taps(material):
+    """A sea material made before read the floor's caustics with one Linear lookup, which EEVEE
+    mipmaps: it gets the four Closest taps new ones have (same source, same image, same use)."""
+    nt = material.node_tree
+    old = nt.nodes.get(CAUSTICS)
+    if old is None or nt.nodes.get(CAUSTICS_TAPS) is not None or not old.inputs["Vector"].is_linked:
+        return
+    source = old.inputs["Vector"].links[0].from_socket
+    targets = [link.to_socket for link in old.outputs["Color"].links]
+    image, location = old.image, tuple(old.location)
+    nt.nodes.remove(old)
+    seen = shading.bilinear_lookup(nt, source, location, CAUSTICS_TAPS, CAUSTICS_BLEND, CAUSTICS, image)
+    for target in targets:
+        nt.links.new(seen, target)

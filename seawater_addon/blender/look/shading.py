@@ -104,7 +104,7 @@ def apply_shading(material, shading: dict, only=None):
         v = shading[key]
         if socket in ("Water Color",):
             v = (*v, 1.0)
-        node.inputs[socket].default_value = v if isinstance(v, tuple) else float(v)
+        setting_socket(node, socket).default_value = v if isinstance(v, tuple) else float(v)
     if only is None or "volume" in only:
         material["seawater_volume"] = bool(shading["volume"])
         wire_outputs(material)
@@ -116,6 +116,48 @@ def apply_shading(material, shading: dict, only=None):
         nmap.inputs["Strength"].default_value = shading["normal_map_strength"]
         if SLOPES in material:
             _apply_slopes(material)
+    link_floor_hit(material)
+
+
+MAP_SWITCH = "SeaWater Use Normal Map"  # a Value node: the surface's and the floor hit's Use Normal Map
+
+
+def setting_socket(group, name):
+    """Where the surface group ``group``'s setting ``name`` is edited (panel, presets): its input,
+    or the Value node feeding it (MAP_SWITCH, which a floor hit reads too)."""
+    socket = group.inputs[name]
+    if socket.is_linked and socket.links[0].from_node.bl_idname == "ShaderNodeValue":
+        return socket.links[0].from_node.outputs["Value"]
+    return socket
+
+
+def link_floor_hit(material):
+    """Feed the material's floor hit (look/floor.show_floor) what the surface group's normal is
+    made of (node_groups.surface.NORMAL_INPUTS): EEVEE's floor is then refracted by the normal
+    Cycles' rays leave by. Use Normal Map moves to a Value node both read (a driver from one
+    node of the tree to another is a dependency cycle). Called wherever those inputs change."""
+    nt = material.node_tree
+    hit, group = nt.nodes.get(node_groups.floor.HIT_NAME), surface_node(material)
+    if hit is None or group is None or "Use Normal Map" not in hit.inputs:
+        return
+    use_map = group.inputs["Use Normal Map"]
+    if not use_map.is_linked:
+        switch = new_node(nt, "ShaderNodeValue")
+        switch.name = switch.label = MAP_SWITCH
+        switch.outputs["Value"].default_value = use_map.default_value
+        switch.location = (hit.location.x - 250, hit.location.y + 150)
+        _link(nt, switch.outputs["Value"], use_map)
+    for name in node_groups.surface.NORMAL_INPUTS:
+        source, target = group.inputs[name], hit.inputs[name]
+        want = source.links[0].from_socket if source.is_linked else None
+        have = target.links[0].from_socket if target.is_linked else None
+        if have != want:  # relinking on every derive would recompile the material each edit
+            for link in list(target.links):
+                nt.links.remove(link)
+            if want is not None:
+                _link(nt, want, target)
+        if want is None:
+            target.default_value = source.default_value
 
 
 def detail_image(sea: SeaParams, shading: dict, name=DETAIL_IMAGE):
@@ -185,6 +227,7 @@ def derive_material(material, sea: SeaParams, scene):
     material[SLOPES] = (s.total, s.geometry, s.map_band)
     _apply_slopes(material)
     material[FRAME_RATE] = frame_rate(scene)
+    link_floor_hit(material)  # the far waves' block may be new
 
 
 DETAIL_TAPS = "Detail Taps {}"  # the group node giving layer i's four texel centres
@@ -197,25 +240,35 @@ def detail_textures(nt):
 
 
 def _detail_lookup(nt, i, vector, location):
-    """Layer ``i``'s detail map read at ``vector``: four Closest lookups blended bilinearly
-    (node_groups.texel_taps), which is Cycles' Linear lookup and no mip level in EEVEE, so EEVEE
-    keeps the slope variance of a minified map as Cycles does. Returns the colour socket; the
-    taps' Size and the textures' image are set by derive_material."""
+    """Layer ``i``'s detail map read at ``vector`` by :func:`bilinear_lookup`, so EEVEE keeps the
+    slope variance of a minified map as Cycles does. Returns the colour socket; the taps' Size
+    and the textures' image are set by derive_material."""
+    return bilinear_lookup(nt, vector, location, DETAIL_TAPS.format(i), DETAIL_BLEND.format(i), f"Detail Texture {i}")
+
+
+def bilinear_lookup(nt, vector, location, taps_name, blend_name, texture_name, image=None):
+    """An image read at ``vector`` by four Closest lookups blended bilinearly
+    (node_groups.texel_taps): Cycles' Linear lookup, and no mip level in EEVEE, whose samples,
+    jittered over the pixel, then average what Cycles' samples average. The textures are
+    ``texture_name`` and ``texture_name`` + " " + the tap's name. Returns the colour socket."""
     x, y = location
     taps = new_node(nt, "ShaderNodeGroup")
     taps.node_tree = node_groups.texel_taps.texel_taps.ensure()
-    taps.name = taps.label = DETAIL_TAPS.format(i)
+    taps.name = taps.label = taps_name
     taps.location = (x, y)
+    if image is not None:
+        taps.inputs["Size"].default_value = float(image.size[0])
     blend = new_node(nt, "ShaderNodeGroup")
     blend.node_tree = node_groups.texel_taps.bilinear.ensure()
-    blend.name = blend.label = DETAIL_BLEND.format(i)
+    blend.name = blend.label = blend_name
     blend.location = (x + 400, y)
     _link(nt, vector, taps.inputs["Vector"])
     for k, tap in enumerate(node_groups.texel_taps.TAPS):
         tex = new_node(nt, "ShaderNodeTexImage")
-        tex.name = f"Detail Texture {i}" if k == 0 else f"Detail Texture {i} {tap}"
+        tex.name = texture_name if k == 0 else f"{texture_name} {tap}"
         tex.interpolation = "Closest"
         tex.extension = "REPEAT"
+        tex.image = image
         tex.location = (x + 200, y - 60 * k)
         tex.hide = True
         _link(nt, taps.outputs[tap], tex.inputs["Vector"])

@@ -68,13 +68,12 @@ def attach(scene, floor, sea, tile=16.0, size=256):
     mapping = new_node(nt, "ShaderNodeMapping")
     mapping.inputs["Scale"].default_value = (1.0 / tile, 1.0 / tile, 1.0)
     mapping.inputs["Location"].default_value = (0.5, 0.5, 0.0)  # tile origin at -tile/2
-    tex = new_node(nt, "ShaderNodeTexImage")
-    tex.name = "Caustics"
-    tex.image = img
-    tex.extension = "REPEAT"
     nt.links.new(coords.outputs["Object"], mapping.inputs["Vector"])
-    nt.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
-    nt.links.new(tex.outputs["Color"], group.inputs["Caustics"])
+    # Bilinear by hand (no mipmaps), as Cycles reads it: EEVEE's filtered lookup of the floor
+    # minified towards the horizon cost llvmpipe 2/3 of tropical_shallows' frame.
+    names = (floor_look.FLOOR_TAPS, floor_look.FLOOR_BLEND, floor_look.FLOOR_CAUSTICS)
+    seen = shading.bilinear_lookup(nt, mapping.outputs["Vector"], (0, 0), *names, img)
+    nt.links.new(seen, group.inputs["Caustics"])
     floor.seawater.caustics_of = sea  # pyright: ignore[reportAttributeAccessIssue]  registered by props
     floor[KEY] = json.dumps({"tile": tile, "size": size, "image": img.name})  # the floor's own settings
     update(floor, scene)
@@ -161,13 +160,24 @@ def bake_sequence(scene, folder) -> list:
         img.source = "SEQUENCE"
         img.filepath = str(first_file)
         images.mark_non_color(img)
-        tex = floor.active_material.node_tree.nodes["Caustics"]
-        iu = tex.image_user
-        # Frame F shows file number F - frame_start + 1 + frame_offset: the files carry the frame's own number.
-        iu.frame_start, iu.frame_offset, iu.frame_duration = 1, 0, last
-        iu.use_auto_refresh, iu.use_cyclic = True, False
+        # The floor's texture and those of the seas that show it in EEVEE (look/floor.show_floor).
+        for tex in _textures_reading(img):
+            iu = tex.image_user
+            # Frame F shows file number F - frame_start + 1 + frame_offset: the files carry the frame's own number.
+            iu.frame_start, iu.frame_offset, iu.frame_duration = 1, 0, last
+            iu.use_auto_refresh, iu.use_cyclic = True, False
         img.reload()
     return written
+
+
+def _textures_reading(img) -> list[bpy.types.ShaderNodeTexImage]:
+    return [
+        node
+        for mat in bpy.data.materials
+        if mat.node_tree is not None
+        for node in mat.node_tree.nodes
+        if isinstance(node, bpy.types.ShaderNodeTexImage) and node.image == img
+    ]
 
 
 @persistent

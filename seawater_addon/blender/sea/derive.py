@@ -13,6 +13,7 @@ import bpy
 from bpy.app.handlers import persistent
 
 from ...core.params import ParameterError
+from ..look import floor as floor_look
 from ..look import shading, sky_below
 from . import camera_follow, fast_playback, floating, migrate, sea_object, sun_link
 
@@ -40,6 +41,7 @@ def update_sea(obj, scene=None) -> bool:
         if shading.surface_node(material) is not None:
             shading.upgrade_detail_lost(material.node_tree)
             shading.upgrade_detail_taps(material.node_tree)
+            floor_look.upgrade_caustics_taps(material)
         if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
             shading.derive_material(material, params, scene)
             sea_object.set_map_band(obj, material)

@@ -73,12 +73,20 @@ def preset_lines(obj):
             "material = bpy.context.active_object.active_material",
             "tree = material.node_tree if material else None",
             f"surface = tree.nodes.get({shading.GROUP_NODE!r}) if tree else None",
+            "",
+            "",
+            "def setting(name):  # shading.setting_socket: a Value node feeding the input holds it",
+            "    socket = surface.inputs[name]",
+            "    source = socket.links[0].from_node if socket.is_linked else None",
+            "    return source.outputs[0] if source is not None and source.bl_idname == 'ShaderNodeValue' else socket",
+            "",
+            "",
             "if surface is not None:",
         ]
         for name in shading.PANEL_INPUTS:
-            value = node.inputs[name].default_value
+            value = shading.setting_socket(node, name).default_value
             value = tuple(value) if hasattr(value, "__len__") else value
-            lines.append(f"    surface.inputs[{name!r}].default_value = {value!r}")
+            lines.append(f"    setting({name!r}).default_value = {value!r}")
     return "\n".join(lines) + "\n"
 
 

@@ -163,7 +163,7 @@ class SEAWATER_PT_shading(_SeaWaterPanel, bpy.types.Panel):
         if node is None:  # poll checked it; a draw must never raise
             return
         for name in shading.PANEL_INPUTS:
-            layout.prop(node.inputs[name], "default_value", text=name)
+            layout.prop(shading.setting_socket(node, name), "default_value", text=name)
             if name == "Roughness" and node.inputs[name].default_value == 0 and "Auto Slope Variance" in node.inputs:
                 m = node.inputs["Auto Slope Variance"].default_value ** 0.5
                 layout.label(text=f"Automatic: m = {m:.3f} (Cox and Munk's slopes for the wind)", icon="INFO")
