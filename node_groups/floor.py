@@ -62,7 +62,7 @@ HIT_VERSION = 2  # 2: the ray is refracted by the surface's shading normal, the 
 HIT_INPUTS = (
     ("IOR", "FLOAT", 1.333, 1.0, 4.0),
     ("Floor Level", "FLOAT", -4.0, -1e6, 1e6),
-    # surface.NORMAL_INPUTS, fed as the surface group's are (look/floor.py: link_floor_hit);
+    # surface.NORMAL_INPUTS, fed as the surface group's are (look/shading.py: link_floor_hit);
     # unlinked, the interpolated normal alone
     ("Normal", "VECTOR", (0.0, 0.0, 0.0)),
     ("Use Normal Map", "FLOAT", 0.0, 0.0, 1.0),
