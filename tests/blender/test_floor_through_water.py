@@ -87,8 +87,8 @@ def test_eevee_sees_the_floor_through_the_detail_map_as_cycles_does(tmp_path):
 
     assert cycles.std() > 0.05  # a pattern to compare
     # measured (5.2): correlation 0.992 and mean 0.020; with the floor looked up along the geometry's
-    # refraction (before) 0.786 and 0.089. At 640x360 that took tropical_shallows from 0.0687 /
-    # 32 % to 0.0386 / 10.9 % (docs/light-model.md).
+    # refraction (before) 0.786 and 0.089. At 640x360, with the taps in both materials, it took
+    # tropical_shallows from 0.0687 / 32 % to 0.0162 / 0.6 % (docs/light-model.md).
     assert correlation(eevee) > 0.95, correlation(eevee)
     assert np.abs(eevee - cycles).mean() < 0.04, np.abs(eevee - cycles).mean()
     assert correlation(before) < 0.9, correlation(before)  # the test tells the two apart
