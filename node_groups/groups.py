@@ -29,6 +29,7 @@ _SOCKET = {
     "SHADER": "NodeSocketShader",
     "MATERIAL": "NodeSocketMaterial",
     "OBJECT": "NodeSocketObject",
+    "COLLECTION": "NodeSocketCollection",
 }
 
 

@@ -17,7 +17,7 @@ from .expr import greater
 from .groups import ensure_tree
 
 NAME = "SeaWater Sea"
-VERSION = 14  # 2: foam remembers breaking crests (Foam Fade, Foam History)
+VERSION = 15  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 # 3: a pure-height branch for choppiness 0; a Bake node before the output (seawater.bake_sea)
 # 4: Extent (a horizon sea around the camera, node_groups.lod); older seas stay patches
 # 5: the horizon levels' seams are no longer welded (analytic normals make them invisible)
@@ -37,6 +37,8 @@ VERSION = 14  # 2: foam remembers breaking crests (Foam Fade, Foam History)
 #     side planes of the camera's view (View Min, View Max) too
 # 14: Bottom Depth, Bottom Material: a black quad (an instance, not part of the sea's mesh)
 #     closes the water at its depth, so no refracted ray sees the world through it in Cycles
+# 15: In Water: where each vertex's view ray goes on under the surface to an object of that
+#     collection, its distance (ATTR_OBJECT_PATH), for EEVEE's Beer-Lambert to what it refracts
 WAVE_COLUMNS = ("amplitude", "kx", "ky", "omega", "phase")
 ACCUMULATED = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")
 TERMS = ("H", "Dx", "Dy", "Gx", "Gy", "Jxx", "Jyy", "Jxy")  # the order of waves.wave_factors
@@ -50,6 +52,9 @@ ATTR_DETAIL_LOST = "seawater_detail_lost"  # share of the detail map's slopes na
 # For the far waves (node_groups.far_waves): (stretch x, stretch y, 1 / footprint^2) of a pixel
 # and 1 / the local vertex spacing, as a colour's RGB and alpha.
 ATTR_FAR = "seawater_far"
+# (distance, 1) along the view ray under the surface to an object of the In Water collection;
+# (0, 0): none met.
+ATTR_OBJECT_PATH = "seawater_object_path"
 UV_MAP = "UVMap"
 EXTENTS = ("PATCH", "HORIZON")  # the Extent input's values, in order
 
@@ -83,6 +88,7 @@ INPUTS = (
     ("View Max", "VECTOR", (0.36, 0.2025, 0.0)),
     ("Bottom Depth", "FLOAT", 200.0),  # the sea's depth: where the black bottom closes the water
     ("Bottom Material", "MATERIAL", None),  # sea_object sets it (shading.bottom_material)
+    ("In Water", "COLLECTION", None),  # objects standing in the water, which EEVEE sees through it
 )
 OUTPUTS = (("Geometry", "GEOMETRY"),)
 
@@ -134,7 +140,7 @@ def _build(tree):
     b.link(zout.outputs["Pieces"], real.inputs["Geometry"])
 
     smooth = b.node("GeometryNodeSetShadeSmooth", depth=181)
-    b.link(_dry_hull(b, gin, real.outputs["Geometry"]), smooth.inputs["Geometry"])
+    b.link(_in_water(b, gin, cam, _dry_hull(b, gin, real.outputs["Geometry"])), smooth.inputs["Geometry"])
     material = b.node("GeometryNodeSetMaterial", depth=182)
     b.link(smooth.outputs["Geometry"], material.inputs["Geometry"])
     b.link(gin.outputs["Material"], material.inputs["Material"])
@@ -292,6 +298,38 @@ def _dry_hull(b, gin, geometry):
     b.link(cap.outputs["Inside"], cut.inputs["Selection"])
     has_hull = greater(S(b, faces.outputs["Face Count"]), 0.5)
     return _pick(b, "GEOMETRY", has_hull, geometry, cut.outputs["Geometry"], depth=149)
+
+
+def _in_water(b, gin, cam, geometry):
+    """The surface with ATTR_OBJECT_PATH: how far each vertex's view ray travels under the surface
+    to an object of the In Water collection, (distance, 1), or (0, 0) where it meets none. EEVEE's
+    refraction shows what is under its thin surface along the view ray unbent, but knows no
+    distance to it, so its Beer-Lambert took the sea's whole depth and a post or a hull vanished
+    under the waterline; Cycles traces the real path. The camera, the objects and the waves move
+    it, with no Python. An empty collection (or none): a Switch leaves the surface as it is."""
+    S = expr.Sock
+    info = b.node("GeometryNodeCollectionInfo", depth=150, transform_space="RELATIVE")
+    b.link(gin.outputs["In Water"], info.inputs["Collection"])
+    target = b.node("GeometryNodeRealizeInstances", depth=151)
+    b.link(info.outputs[0], target.inputs["Geometry"])
+    faces = b.node("GeometryNodeAttributeDomainSize", depth=152, component="MESH")
+    b.link(target.outputs["Geometry"], faces.inputs["Geometry"])
+    pos = S(b, b.node("GeometryNodeInputPosition", depth=150).outputs["Position"], vector=True)
+    view = expr.normalize(pos - expr.combine(cam["x"], cam["y"], cam["z"]))
+    ray = b.node("GeometryNodeRaycast", depth=153)
+    b.link(target.outputs["Geometry"], ray.inputs["Target Geometry"])
+    b.link(view.socket, ray.inputs["Ray Direction"])
+    ray.inputs["Ray Length"].default_value = 1e5
+    # (hit x distance, hit, 0): the shader divides the two as interpolated over a triangle and
+    # takes the object where over half its corners' rays met it, an edge through the triangle.
+    hit = S(b, ray.outputs["Is Hit"])
+    path = expr.combine(hit * S(b, ray.outputs["Hit Distance"]), hit, 0.0)
+    store = b.node("GeometryNodeStoreNamedAttribute", depth=154, data_type="FLOAT_VECTOR", domain="POINT")
+    store.inputs["Name"].default_value = ATTR_OBJECT_PATH
+    b.link(geometry, store.inputs["Geometry"])
+    b.link(path.socket, store.inputs["Value"])
+    has_objects = greater(S(b, faces.outputs["Face Count"]), 0.5)
+    return _pick(b, "GEOMETRY", has_objects, geometry, store.outputs["Geometry"], depth=155)
 
 
 def _pick(b, kind, condition, if_false, if_true, depth):

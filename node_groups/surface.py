@@ -27,7 +27,7 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 15  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 16  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
@@ -43,6 +43,9 @@ VERSION = 15  # 5: Shader Through Volume and Volume outputs (Cycles depth colour
 #     along the bent ray by the material (look/sky_below.py) instead of refracted unbent
 # 14: EEVEE's known floor takes the sky as it comes through the surface (Snell's window, Fresnel)
 # 15: the foam is Lambertian (it was Oren-Nayar at roughness 1, which only Cycles draws)
+# 16: Object Path: the view ray's distance under the surface to an object standing in the water
+#     (the sea's In Water collection), where it is nearer than the floor: EEVEE's Beer-Lambert
+#     stops there
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -78,6 +81,9 @@ INPUTS = (
     ("Floor Plane", "FLOAT", 0.0, 0.0, 1.0),
     ("Floor Color", "COLOR", (0.0, 0.0, 0.0, 1.0)),
     ("Far Slope", "VECTOR", (0.0, 0.0, 0.0)),  # world space; the normal n becomes n - Far Slope
+    # (distance, 1) along the view ray under the surface to an object in the water (node_groups.sea:
+    # In Water), as interpolated over a triangle; (0, 0): none.
+    ("Object Path", "VECTOR", (0.0, 0.0, 0.0)),
 )
 # Terms also available as plain values, for AOV passes (compiled only where something uses them).
 PASSES = (("F", "FLOAT"), ("D", "FLOAT"), ("G", "FLOAT"), ("Specular", "FLOAT"), ("R", "VECTOR"), ("T", "VECTOR"))
@@ -185,6 +191,18 @@ def _build(tree):
     floor_depth = floor + (1.0 - greater(floor, 0.0)) * inp("Sea Depth")
     path = floor_depth / down
     transmittance = vexp(scale(inp("Absorption", True), -path))
+    # An object standing in the water (a post, a hull) that the view ray meets before the floor
+    # ends EEVEE's refracted light's path there, and its refraction shows that object, not the
+    # known floor (node_groups.sea: In Water). The object is taken where over half of a triangle's
+    # corners met it (the attribute is interpolated); the margin keeps a floor that is also in
+    # the collection a floor. The water body's lobe, which both engines draw, keeps the floor's
+    # path: Cycles' check is unchanged.
+    obj = b.node("ShaderNodeSeparateXYZ", depth=1)
+    b.link(gin.outputs["Object Path"], obj.inputs["Vector"])
+    obj_hit = Sock(b, obj.outputs["Y"])
+    obj_path = Sock(b, obj.outputs["X"]) / maximum(obj_hit, 1e-6)
+    nearer = greater(obj_hit, 0.5) * greater(path * 0.98, obj_path)
+    to_object = vexp(scale(inp("Absorption", True), -(path + nearer * (obj_path - path))))
     sun_down = optics.sun_transmittance(L, floor_depth, ior, inp("Absorption", True))  # node_groups/floor.py
     refr_on = inp("Refraction")
     # From under the water (Backfacing) the same closures show another light: Snell's window
@@ -245,7 +263,7 @@ def _build(tree):
             up = b.node("ShaderNodeCombineXYZ", depth=d - 1)  # a linked normal: an unlinked one is ignored
             up.inputs["Z"].default_value = 1.0
             floor = _shader(b, "ShaderNodeBsdfDiffuse", d, Roughness=0.0, Normal=Sock(b, up.outputs["Vector"], True))
-            seen_floor = _color(b, inp("Floor Color", True)) * sun_down * refraction_color  # as the floor has it
+            seen_floor = _color(b, inp("Floor Color", True)) * sun_down * transmittance  # as the floor has it
             # The lobe is lit at the surface by the whole sky, where the floor under it gets what the
             # surface lets through (optics.sky_through_surface, ~0.53: Cycles traces that); the sun
             # reaches the floor whole (its shadow rays pass the sea), so the rest of its light is
@@ -259,7 +277,8 @@ def _build(tree):
             b.link(scale(sun_rgb, sun_share).socket, sun_rest.inputs["Color"])
             floor_lit = _shader(b, "ShaderNodeAddShader", d + 1)
             _pair(b, floor_lit, floor.outputs["BSDF"], sun_rest.outputs["Emission"])
-            pick = _shader(b, "ShaderNodeMixShader", d + 2, Fac=clamp(inp("Floor Plane"), 0.0, 1.0) * above)
+            shows_floor = clamp(inp("Floor Plane"), 0.0, 1.0) * above * (1.0 - nearer)
+            pick = _shader(b, "ShaderNodeMixShader", d + 2, Fac=shows_floor)
             _pair(b, pick, refraction.outputs["BSDF"], floor_lit.outputs["Shader"])
             through = pick.outputs["Shader"]
         refr_mix = _shader(b, "ShaderNodeMixShader", d + 1, Fac=refr_on)
@@ -274,11 +293,11 @@ def _build(tree):
         _pair(b, foam_mix, lit.outputs["Shader"], foam_bsdf.outputs["BSDF"])
         return foam_mix.outputs["Shader"]
 
-    at_surface = surface_shader(transmittance, below, floor_plane=True)
+    at_surface = surface_shader(to_object, below, floor_plane=True)
     through_volume = surface_shader(splat(1.0), below * camera_ray)
     # EEVEE refracts a thin surface's rays unbent: from below it would show the sky 37-49 degrees
     # from the zenith where the bent rays see 53-90 (docs/light-model.md).
-    sky_below = surface_shader(transmittance, below, floor_plane=True, sky_below=True)
+    sky_below = surface_shader(to_object, below, floor_plane=True, sky_below=True)
 
     # The volume: absorption coefficient sigma_a = Density * (1 - Color) per channel.
     absorb = inp("Absorption", True)

@@ -17,6 +17,10 @@ def _eevee_ray_tracing(ee):
     rt.screen_trace_quality = 1.0
     rt.screen_trace_thickness = 2.0  # metres: refracted rays reach a floor a few metres down
     rt.trace_max_roughness = 0.5
+    # Spatial reuse lends a pixel its neighbours' rays, which suits a lobe that changes slowly over
+    # the screen; the sea's is a mirror whose normal changes every pixel, and the reuse smeared
+    # what it reflects (Blender's startup cube: 3.3 % of blocks apart from Cycles, 1.7 % without).
+    rt.denoise_spatial = False
     ee.use_shadows = True
 
 

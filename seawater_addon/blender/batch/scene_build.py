@@ -93,6 +93,8 @@ def _fill(scene, spec: SceneSpec):
         sphere.add_sphere(scene.collection, spec.sphere, spec.name + " Sphere")
     if spec.boat["enabled"] and sea is not None:
         _boat(scene, spec, sea)
+    if sea is not None:  # a boat, a sphere half under: EEVEE's absorption stops at them
+        sea_object.gather_in_water(sea, scene, scene.collection)
     render_setup.configure(
         scene,
         r["engine"],

@@ -183,6 +183,7 @@ DETAIL_TILE, DETAIL_SIZE = "seawater_detail_tile", "seawater_detail_size"  # on 
 FRAME_RATE = "seawater_frame_rate"  # on a sea material: the rate its detail scroll was derived for
 SLOPES = "seawater_slopes"  # on a sea material: (Cox-Munk total, geometry, map band) mean-square slopes
 LOST_SLOPE = "SeaWater Lost Slope"  # the Attribute node of the geometry's lost slope
+OBJECT_PATH = "SeaWater Object Path"  # the Attribute node of the path to an object in the water
 DETAIL_GAIN = "SeaWater Detail Gain"  # the Value node scaling the detail map's slopes
 FLAT_NORMAL = (0.5, 0.5, 1.0)  # the up normal (0, 0, 1) encoded as a colour
 
@@ -304,6 +305,19 @@ def _set_tap_sizes(nt, image):
         taps = nt.nodes.get(DETAIL_TAPS.format(i))
         if taps is not None and image is not None:  # no taps: made before them (upgrade_detail_taps)
             taps.inputs["Size"].default_value = float(image.size[0])
+
+
+def link_object_path(nt):
+    """The surface reads the sea's ATTR_OBJECT_PATH (node_groups.sea: In Water). Idempotent: a
+    material made before it gets the node on the next derive; without it the input stays 0."""
+    group = nt.nodes[GROUP_NODE]
+    if "Object Path" not in group.inputs or group.inputs["Object Path"].is_linked:
+        return
+    node = nt.nodes.get(OBJECT_PATH) or new_node(nt, "ShaderNodeAttribute")
+    node.name = node.label = OBJECT_PATH
+    node.attribute_name = node_groups.sea.ATTR_OBJECT_PATH
+    node.location = (-200, -600)
+    _link(nt, node.outputs["Vector"], group.inputs["Object Path"])
 
 
 def upgrade_detail_lost(nt):
@@ -438,6 +452,7 @@ def sea_material(sea: SeaParams | None = None, shading: dict | None = None, sun=
     lost.attribute_name = node_groups.sea.ATTR_LOST_SLOPE
     lost.location = (-200, -450)
     _link(nt, lost.outputs["Fac"], group.inputs["Slope Variance"])
+    link_object_path(nt)
 
     # Detail normals: layers of the tileable map (core.detail_layers), averaged before decoding;
     # their tiling and scroll follow the sea's settings (derive_material).

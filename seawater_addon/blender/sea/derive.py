@@ -40,12 +40,14 @@ def update_sea(obj, scene=None) -> bool:
         material = obj.active_material
         if shading.surface_node(material) is not None:
             shading.upgrade_detail_lost(material.node_tree)
+            shading.link_object_path(material.node_tree)
             shading.upgrade_detail_taps(material.node_tree)
             floor_look.upgrade_caustics_taps(material)
         if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
             shading.derive_material(material, params, scene)
             sea_object.set_map_band(obj, material)
         sea_object.set_hull_input(obj, s.hull)
+        sea_object.set_in_water_input(obj, s.in_water)
         s.error = ""
         if s.playback == "NUMPY":
             fast_playback.update(obj, scene)

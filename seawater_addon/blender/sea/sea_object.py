@@ -148,6 +148,52 @@ def set_camera_inputs(obj, camera, pixel_angle):
     obj.update_tag()
 
 
+def objects_in_water(sea, scene):
+    """The scene's meshes standing in the sea's water: rendered, not a sea or a sea's preview,
+    and crossing its level (their world bounds reach both above and below it)."""
+    # A sea just made has no world matrix yet: its parent's and its own location give the level.
+    level = (sea.parent.matrix_world @ sea.location).z if sea.parent is not None else sea.location.z
+    found = []
+    for obj in scene.objects:
+        if obj.type != "MESH" or obj.hide_render or is_sea(obj) or obj.seawater.preview_of is not None:
+            continue
+        corners = np.array(obj.bound_box, np.float64) @ np.array(obj.matrix_world, np.float64)[:3, :3].T
+        z = corners[:, 2] + obj.matrix_world.translation.z
+        if z.min() < level < z.max():
+            found.append(obj)
+    return found
+
+
+def gather_in_water(sea, scene, parent):
+    """Put the objects standing in the sea's water (objects_in_water) in a new collection, a child
+    of ``parent``, that the sea sees through the surface (seawater.in_water). None if there are none."""
+    found = objects_in_water(sea, scene)
+    if not found:
+        return None
+    collection = bpy.data.collections.new(sea.name + " In Water")
+    for obj in found:
+        collection.objects.link(obj)
+    parent.children.link(collection)
+    sea.seawater.in_water = collection
+    return collection
+
+
+def set_in_water_input(obj, collection):
+    """The objects standing in the water (a collection; None: none), whose distance under the
+    surface EEVEE's absorption then takes (node_groups.sea: In Water). A collection holding the
+    sea itself is refused: the sea would read its own geometry (a dependency cycle)."""
+    if collection is not None and obj in list(collection.all_objects):
+        raise ParameterError(
+            f"in_water: the collection {collection.name!r} holds the sea {obj.name!r} itself; "
+            "take the sea out of it (it should hold the objects standing in the water)"
+        )
+    mod = sea_modifier(obj)
+    ident = node_groups.groups.socket_identifier(mod.node_group, "In Water")
+    if compat.modifier_input(mod, ident) != collection:
+        compat.set_modifier_input(mod, ident, collection)
+        obj.update_tag()
+
+
 def set_hull_input(obj, hull):
     """The dry hull (a closed mesh; None: none) inside which the sea's surface is removed. It may
     float on this sea: a float reads the sea's Waves object, not its surface."""

@@ -63,6 +63,10 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
             return {"CANCELLED"}
         obj.location = scene.cursor.location
         notes = []
+        in_water = sea_object.gather_in_water(obj, scene, context.collection)
+        if in_water is not None:
+            names = ", ".join(repr(o.name) for o in in_water.objects)
+            notes.append(f"put {names} in {in_water.name!r}: EEVEE sees them under the water as Cycles does")
         clip = camera_follow.fit_default_clip(obj, scene)
         if clip is not None:
             notes.append(f"set the camera's clip end to {clip:g} m so the sea reaches the horizon")

@@ -70,6 +70,7 @@ class SEAWATER_PT_sea(_SeaWaterPanel, bpy.types.Panel):
                         text="Fast playback previews a patch of Size; renders show the horizon sea", icon="INFO"
                     )
         layout.prop(s, "hull")
+        layout.prop(s, "in_water")
         layout.operator("seawater.update_sea", icon="FILE_REFRESH")
         obj = context.active_object
         row = layout.row(align=True)

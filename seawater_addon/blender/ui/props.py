@@ -109,6 +109,15 @@ SEAWATER_PG_sea = type(
                 poll=_is_hull,
                 update=_sea_changed,
             ),
+            "in_water": bpy.props.PointerProperty(
+                name="In the Water",
+                description=(
+                    "Objects standing in the water (posts, rocks, hulls; not the floor): EEVEE absorbs"
+                    " the light it sees of them under the surface over their real distance, as Cycles does"
+                ),
+                type=bpy.types.Collection,
+                update=_sea_changed,
+            ),
             "playback": bpy.props.EnumProperty(
                 name="Playback",
                 description="How the viewport plays the sea (renders always use Geometry Nodes)",
