@@ -8,11 +8,14 @@ import numpy as np
 import pytest
 from check_scripts import run_check
 from test_dry_hull import cube
+from test_floor_through_water import SCENE as FLOOR_SCENE
 
 from seawater_addon.blender import compat
-from seawater_addon.blender.look import shading
+from seawater_addon.blender.batch import renderer, scene_build, session
+from seawater_addon.blender.look import images, shading
 from seawater_addon.blender.sea import derive, sea_object
 from seawater_addon.core.params import SeaParams
+from seawater_addon.core.scene_file import parse_scene
 from seawater_addon.node_library import node_groups
 
 CAMERA = np.array([0.0, 0.0, 20.0])
@@ -110,6 +113,49 @@ def test_a_material_from_before_reads_the_path_on_the_next_derive(scene):
     assert derive.update_sea(sea, scene)
     source = group.inputs["Object Path"].links[0].from_node
     assert source.attribute_name == node_groups.sea.ATTR_OBJECT_PATH
+
+
+def _post_over_a_floor(tmp_path, engine, samples, linked=True):
+    """A black post standing in 2.5 m of water over the sand floor of test_floor_through_water's
+    view (192x108): display values, and the rows and columns just under its waterline."""
+    from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
+
+    w, h = 192, 108
+    spec = {**FLOOR_SCENE, "render": {**FLOOR_SCENE["render"], "engine": engine, "resolution": [w, h]}}
+    scene = scene_build.build_scene(parse_scene(spec))
+    session.make_current(scene)
+    scene.cycles.samples = scene.eevee.taa_render_samples = samples
+    post = cube(scene, "Post", (1.0, 1.0, 4.0))  # from 2 m under the surface to 2 m above it
+    post.location = (0.0, 2.0, 0.0)
+    black = bpy.data.materials.new("Black Post")
+    black.diffuse_color = (0.01, 0.01, 0.01, 1.0)
+    if black.node_tree is not None:  # 4.5 makes the tree only with use_nodes
+        black.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (0.01, 0.01, 0.01, 1.0)
+    post.data.materials.append(black)
+    sea = next(o for o in scene.objects if o.seawater.is_sea)
+    sea_object.gather_in_water(sea, scene, scene.collection)  # as Add Sea does
+    if not linked:  # a material that reads no Object Path: EEVEE shows the known floor there
+        nt = sea.active_material.node_tree
+        nt.nodes.remove(nt.nodes[shading.OBJECT_PATH])
+    path = tmp_path / f"post_{engine}_{linked}.exr"
+    renderer.render_still(scene, path)
+    px = np.clip(images.read_image(path)[..., :3], 0.0, 1.0) ** (1.0 / 2.2)
+    edge = world_to_camera_view(scene, scene.camera, Vector((0.0, 1.5, 0.0)))  # its front face's waterline
+    row, col = round((1.0 - edge.y) * h), round(edge.x * w)
+    return px[row + 2 : row + 9, col - 6 : col + 6]
+
+
+@pytest.mark.slow
+def test_eevee_shows_a_post_under_the_water_over_a_known_floor_as_cycles_does(tmp_path):
+    """Where the view ray meets an object before the known floor, EEVEE shows the object, not the
+    floor's lookup. Measured just under a black post's waterline (display values): Cycles 0.14-0.19,
+    EEVEE 0.15-0.20; with the floor looked up there (no Object Path) 0.37-0.50, the sand behind."""
+    cycles = _post_over_a_floor(tmp_path, "CYCLES", 32)
+    eevee = _post_over_a_floor(tmp_path, "EEVEE", 4)
+    floor_lookup = _post_over_a_floor(tmp_path, "EEVEE", 4, linked=False)
+    assert abs(eevee.mean() - cycles.mean()) < 0.03, (eevee.mean(), cycles.mean())
+    assert floor_lookup.mean() - cycles.mean() > 0.15, (floor_lookup.mean(), cycles.mean())
 
 
 @pytest.mark.render
