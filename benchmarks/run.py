@@ -81,13 +81,22 @@ def markdown(data):
         "",
         "## Shader cost (default scene)",
         "",
-        "| engine | samples | resolution | sea material (ms) | Principled water (ms) | ratio |",
-        "|---|---|---|---|---|---|",
+        "A frame, and one sample (the time the extra samples of a render at 2x (EEVEE) or 4x (Cycles) the",
+        "samples add, per sample): the frame is mostly the scene's sync, the sample the shading.",
+        "",
+        "| engine | samples | resolution | sea material (ms) | Principled water (ms) | ratio |"
+        " per sample: sea (ms) | Principled (ms) | ratio |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in data["shader_cost"]:
+        per = (
+            f" {r['sea_per_sample_ms']:.1f} | {r['principled_per_sample_ms']:.1f} | {r['per_sample_ratio']:.2f}x |"
+            if "per_sample_ratio" in r
+            else " | | |"
+        )
         out.append(
             f"| {r['engine']} | {r['samples']} | {r['resolution'][0]}x{r['resolution'][1]} | "
-            f"{r['sea_ms']:.0f} | {r['principled_ms']:.0f} | {r['ratio']:.2f}x |"
+            f"{r['sea_ms']:.0f} | {r['principled_ms']:.0f} | {r['ratio']:.2f}x |" + per
         )
     if "horizon" in data:
         out += ["", horizon.markdown(data["horizon"]).rstrip("\n")]

@@ -1,5 +1,9 @@
 """What the sea material costs a frame, in EEVEE and Cycles, against a plain Principled
-BSDF water material on the same scene (median of several renders, same process)."""
+BSDF water material on the same scene (median of several renders, same process).
+
+A frame at the bench's size is mostly the scene's sync (Cycles: ~1.7 s of ~2.3 s at 160x90), the
+same for both materials, so each engine is also rendered at MORE times its samples: the
+difference over the extra samples is what one sample costs, the shading itself."""
 
 from __future__ import annotations
 
@@ -24,6 +28,21 @@ def principled_water():
     return mat
 
 
+MORE = {"EEVEE": 2, "CYCLES": 4}  # a Cycles sample is ~40 ms here: 48 more stand well above the noise
+
+
+def _timed(scene, engine, samples, resolution, path):
+    """One render's wall time in ms at ``samples``."""
+    render_setup.configure(scene, engine, samples=samples, resolution=resolution, deterministic=True)
+    t0 = time.perf_counter()
+    renderer.render_still(scene, path)
+    return (time.perf_counter() - t0) * 1000
+
+
+def _median(values):
+    return sorted(values)[len(values) // 2]
+
+
 def run(root, quick=False, resolution=(160, 90)):
     spec = load_scene(Path(root) / "sample_scenes" / "default.toml")
     scene = scene_build.build_scene(spec)
@@ -36,16 +55,17 @@ def run(root, quick=False, resolution=(160, 90)):
     with tempfile.TemporaryDirectory() as d:
         for engine, samples in (("EEVEE", 4), ("CYCLES", 16)):
             render_setup.configure(scene, engine, samples=samples, resolution=resolution, deterministic=True)
-            times = {}
+            times, per_sample = {}, {}
             for label, mat in (("sea", ours), ("principled", plain)):
                 sea_object.set_material(sea, mat)
                 renderer.render_still(scene, Path(d) / "warm.png")  # shader compilation, caches
-                samples_ms = []
+                frame, more = [], []
                 for _ in range(repeats):
-                    t0 = time.perf_counter()
-                    renderer.render_still(scene, Path(d) / "x.png")
-                    samples_ms.append((time.perf_counter() - t0) * 1000)
-                times[label] = sorted(samples_ms)[len(samples_ms) // 2]
+                    frame.append(_timed(scene, engine, samples, resolution, Path(d) / "x.png"))
+                    more.append(_timed(scene, engine, MORE[engine] * samples, resolution, Path(d) / "x.png"))
+                times[label] = _median(frame)
+                extra = (MORE[engine] - 1) * samples
+                per_sample[label] = _median([(b - a) / extra for a, b in zip(frame, more, strict=True)])
             ratio = times["sea"] / times["principled"]
             rows.append(
                 {
@@ -55,11 +75,15 @@ def run(root, quick=False, resolution=(160, 90)):
                     "sea_ms": times["sea"],
                     "principled_ms": times["principled"],
                     "ratio": ratio,
+                    "sea_per_sample_ms": per_sample["sea"],
+                    "principled_per_sample_ms": per_sample["principled"],
+                    "per_sample_ratio": per_sample["sea"] / per_sample["principled"],
                 }
             )
             print(
                 f"{engine}: sea material {times['sea']:.0f} ms, Principled water {times['principled']:.0f} ms,"
-                f" ratio {ratio:.2f}x"
+                f" ratio {ratio:.2f}x; per sample {per_sample['sea']:.1f} ms against {per_sample['principled']:.1f},"
+                f" {per_sample['sea'] / per_sample['principled']:.2f}x"
             )
     sea_object.set_material(sea, ours)
     return rows
