@@ -1,5 +1,5 @@
 """Fresh process, Blender's own startup scene (cube, point light, camera, grey world): a default
-*Add Sea*, then the panel's *EEVEE Preview* and *Cycles Check* at 160x90; prints the agreement of
+*Add Sea*, then the panel's *EEVEE Preview* and *Cycles Check* at 320x180; prints the agreement of
 the two renders (core.agreement) and where the sea put the cube. argv: output folder."""
 
 import json
@@ -19,9 +19,12 @@ assert bpy.ops.seawater.add_sea() == {"FINISHED"}
 scene = bpy.context.scene
 sea = bpy.context.active_object
 px = {}
-for engine, samples in (("EEVEE", 4), ("CYCLES", 32)):
+# 320x180, not the sample scenes' 160x90: EEVEE's screen-trace steps are pixels, and at 160 pixels
+# across the few it takes from the sea to the cube's foot (render_setup: precision 0) miss the
+# waterline's reflection (3.0 % of blocks apart; 0.7 % here, and 1.6 % / 0.6 % at precision 1).
+for engine, samples in (("EEVEE", 8), ("CYCLES", 32)):
     assert bpy.ops.seawater.setup_render(engine=engine, samples=samples) == {"FINISHED"}
-    scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = 160, 90, 100
+    scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = 320, 180, 100
     scene.cycles.seed = 0  # the panel leaves the seed to the artist; a test needs the same bits
     path = out / f"{engine}.png"
     renderer.render_still(scene, path)

@@ -24,6 +24,7 @@ def test_add_sea_turns_on_what_the_eevee_preview_needs(artist_scene):
     assert bpy.ops.seawater.add_sea(extent="PATCH", resolution=16, waves=4) == {"FINISHED"}
     assert artist_scene.eevee.use_raytracing
     assert artist_scene.eevee.ray_tracing_options.screen_trace_thickness == pytest.approx(2.0)
+    assert artist_scene.eevee.ray_tracing_options.screen_trace_quality == 0.0  # the far sea's reflection
 
 
 def test_add_sea_says_what_it_turned_on_and_which_sun_it_follows(artist_scene, capfd):

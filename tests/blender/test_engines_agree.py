@@ -33,7 +33,10 @@ def _from_5_2(name, measured):
     """A scene EEVEE draws inside the bound from Blender 5.2 on; ``measured`` what 5.0 and 4.5 gave.
     In the default scene their screen-space reflection draws thin dark lines along the crests in
     the middle distance, where a wave's back sends the view ray below the horizon, mirrored sky or
-    not (gone with EEVEE's ray tracing off; docs/light-model.md); 5.2 falls back to the world."""
+    not (gone with EEVEE's ray tracing off; docs/light-model.md); 5.2 falls back to the world.
+    With the screen trace's precision at 0 (session 23) fig5, fig6b, fig7a and fig8b came inside
+    there too (5.0 0.0127 / 1.4 %, 0.0084 / 0.7 %, 0.0132 / 0.2 %, 0.0076 / 0.9 %; 4.5 fig5
+    0.0112 / 0.5 %)."""
     reason = f"EEVEE before 5.2 is outside the bound here: {measured}"
     return pytest.param(name, marks=pytest.mark.skipif(compat.VERSION < (5, 2, 0), reason=reason))
 
@@ -47,21 +50,21 @@ SAMPLES = {"tropical_shallows": (16, 64)}
 @pytest.mark.parametrize(
     "name",
     [
-        _from_5_2("default", "5.0 0.0123 / 5.0 %, 4.5 0.0110 / 5.0 %"),
-        _from_5_2("boat", "5.0 0.0155 / 6.6 %, 4.5 0.0135 / 4.9 %"),
-        _from_5_2("deck", "5.0 0.0165 / 6.6 %, 4.5 0.0147 / 5.4 %"),
+        _from_5_2("default", "5.0 0.0090 / 3.6 %, 4.5 0.0081 / 3.3 %"),
+        _from_5_2("boat", "5.0 0.0146 / 3.1 %, 4.5 0.0128 / 3.1 %"),
+        _from_5_2("deck", "5.0 0.0139 / 3.1 %, 4.5 0.0126 / 2.8 %"),
         "helicopter",
         "storm",
         "underwater",
         "fig3_sphere_normal_map",
         "fig4_sphere_normal_map",
-        _from_5_2("fig5_realistic", "5.0 0.0140 / 3.6 %, 4.5 0.0122 / 2.4 %"),
+        "fig5_realistic",
         "fig6a_no_reflection",
-        _from_5_2("fig6b_reflection", "5.0 0.0100 / 2.3 %, 4.5 inside"),
-        _from_5_2("fig7a_no_refraction", "5.0 0.0151 / 1.9 %, 4.5 inside"),
+        "fig6b_reflection",
+        "fig7a_no_refraction",
         "fig7b_refraction",
         "fig8a_no_normal_map",
-        _from_5_2("fig8b_normal_map", "5.0 0.0091 / 2.1 %, 4.5 inside"),
+        "fig8b_normal_map",
         "tropical_shallows",
     ],
 )
@@ -93,3 +96,25 @@ def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
     figures.write_contact_sheet(Path(tmp_path), [row], ("EEVEE", "CYCLES"))
     assert str(measured) in (Path(tmp_path) / "index.md").read_text()
     assert str(measured) in (Path(tmp_path) / "index.html").read_text()
+
+
+@pytest.mark.slow
+def test_the_middle_distance_agrees_at_twice_the_size(root, tmp_path):
+    """The sea's far reflection at 320x180 (EEVEE 16 / Cycles 16), where the screen trace's steps
+    decide it: fig7b 0.0120 / 0.6 % with the precision at 0 (render_setup), 0.0127 / 2.1 % at 1,
+    where EEVEE drew the second and third sixths of the rows 0.006-0.009 darker than Cycles."""
+    import bpy
+
+    scene = scene_build.build_scene(load_scene(root / "sample_scenes" / "fig7b_refraction.toml"))
+    px = {}
+    try:
+        for engine in ("EEVEE", "CYCLES"):
+            render_setup.configure(scene, engine, samples=16, resolution=(320, 180), deterministic=True)
+            path = Path(tmp_path) / f"{engine}.png"
+            renderer.render_still(scene, path)
+            px[engine] = images.read_image(path)
+    finally:
+        bpy.data.scenes.remove(scene)
+    measured = agreement.agreement(px["EEVEE"], px["CYCLES"])
+    print(f"EEVEE vs Cycles at 320x180: {measured}")
+    assert measured.within, measured

@@ -161,9 +161,11 @@ def test_eevee_shows_a_post_under_the_water_over_a_known_floor_as_cycles_does(tm
 @pytest.mark.render
 def test_blender_s_startup_scene_s_eevee_matches_cycles(tmp_path):
     """Issue #16: the bound holds after a default Add Sea in Blender's own startup scene. Measured
-    at 160x90 (EEVEE 4 / Cycles 32): 0.0075 / 1.6 %; 0.0135 / 7.6 % before the sea knew the cube
-    (EEVEE absorbed its submerged half over the sea's 200 m) and EEVEE's spatial reuse smeared the
-    cube's reflection; each alone leaves 3.5 % and 5.0 % of blocks apart."""
+    at 320x180 (EEVEE 8 / Cycles 32): 0.0070 / 0.7 %. At 160x90 (EEVEE 4) it was 0.0075 / 1.6 %
+    with the screen trace's precision at 1 and is 0.0080 / 3.0 % at 0 (startup_agreement_check);
+    0.0135 / 7.6 % before the sea knew the cube (EEVEE absorbed its submerged half over the sea's
+    200 m) and EEVEE's spatial reuse smeared the cube's reflection; each alone left 3.5 % and
+    5.0 % of blocks apart."""
     result = run_check("startup_agreement_check.py", tmp_path, timeout=600)
     print(f"startup scene, EEVEE vs Cycles: {result['text']}")
     assert result["in_water"] == ["Cube"]

@@ -14,7 +14,11 @@ def _eevee_ray_tracing(ee):
     ee.ray_tracing_method = "SCREEN"
     rt = ee.ray_tracing_options
     rt.resolution_scale = "1"
-    rt.screen_trace_quality = 1.0
+    # The precision sets how fast the tracer's steps grow: by 1 - 0.95 x it pixels a step (EEVEE's
+    # raytrace sync). At 1.0 EEVEE met the sea's own far waves with reflected rays that in Cycles
+    # meet the sky, and drew the middle distance dark; at 0 it meets fewer (measured, the reason
+    # not pinned down: fig7a at 320x180 9.8 % of blocks apart from Cycles -> 4.2 %, deck 2.4 -> 1.3 %).
+    rt.screen_trace_quality = 0.0
     rt.screen_trace_thickness = 2.0  # metres: refracted rays reach a floor a few metres down
     rt.trace_max_roughness = 0.5
     # Spatial reuse lends a pixel its neighbours' rays, which suits a lobe that changes slowly over
