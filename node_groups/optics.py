@@ -23,18 +23,29 @@ def reflect(I, N):
     return I - scale(N, 2.0 * dot(N, I))
 
 
+# How far above the surface (R . Ng) a mirror direction is kept, where the view is not lower than
+# that. Cycles keeps 0.01; EEVEE's screen trace takes a ray that low for a hit on the sea's own far
+# waves, and draws the middle distance darker where Cycles sees the sky. From 0.05 (~3 degrees) its
+# rays clear them: fig7a at 320x180 goes from 4.2 % of blocks apart to 0 %, and Cycles changes by
+# 0.004 in the mean (docs/light-model.md, session 24).
+REFLECTION_LIFT = 0.05
+
+
 def valid_reflection_normal(Ng, V, N):
     """The shading normal N bent towards the geometric normal Ng (both facing the viewer V) just
-    far enough that the mirror direction of V stays above the surface: R . Ng >= min(0.9 V.Ng, 0.01).
+    far enough that the mirror direction of V stays above the surface:
+    R . Ng >= min(0.9 V.Ng, REFLECTION_LIFT).
 
     This is Cycles' ensure_valid_specular_reflection (Schuessler et al. 2017, "Microfacet-based
     normal mapping for robust Monte Carlo path tracing", as Cycles solves it in the plane of N and
-    Ng). Cycles applies it inside its closures; EEVEE does not, so a strong normal map reflected
-    the sea below the horizon in EEVEE and the sky in Cycles. Applied here, both agree.
+    Ng), with a higher floor than Cycles' own 0.01. Cycles applies its rule inside its closures;
+    EEVEE does not, so a strong normal map reflected the sea below the horizon in EEVEE and the sky
+    in Cycles. Applied here, both engines shade with the same normal, and Cycles' own rule then
+    finds nothing to bend.
     """
     R = scale(N, 2.0 * dot(N, V)) - V
     iz = dot(V, Ng)
-    threshold = minimum(0.9 * iz, 0.01)
+    threshold = minimum(0.9 * iz, REFLECTION_LIFT)
     X = normalize(N - scale(Ng, dot(N, Ng)))
     ix = dot(V, X)
     a = maximum(ix * ix + iz * iz, 1e-12)

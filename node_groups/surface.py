@@ -27,7 +27,7 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 16  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 17  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
@@ -46,6 +46,7 @@ VERSION = 16  # 5: Shader Through Volume and Volume outputs (Cycles depth colour
 # 16: Object Path: the view ray's distance under the surface to an object standing in the water
 #     (the sea's In Water collection), where it is nearer than the floor: EEVEE's Beer-Lambert
 #     stops there
+# 17: the mirror direction is kept optics.REFLECTION_LIFT (0.05) above the surface, not 0.01
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}

@@ -20,23 +20,23 @@ from seawater_addon.core.scene_file import load_scene
 pytestmark = pytest.mark.render
 
 
-# The sample scenes inside the bound today, measured at 160x90, EEVEE 4 / Cycles 32 samples, since
-# every sea but the underwater one reaches the horizon (#14 item 7), the physical sky below the
-# horizon is what a calm sea reflects (look/sky_below.mirror_below_horizon) and the foam is
-# Lambertian: default 0.0068 / 0.9 %, boat 0.0131 / 1.7 %, deck 0.0116 / 1.2 %, helicopter 0.0040 /
-# 0 %, storm 0.0047 / 0 %, underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0007 / 0 %, fig5
-# 0.0112 / 0.2 %, fig6a 0.0066 / 0 %, fig6b 0.0075 / 0.2 %, fig7a 0.0130 / 0.2 %, fig7b 0.0092 / 0 %,
-# fig8a 0.0044 / 0 %, fig8b 0.0068 / 0 %. With the bare mirror the boat's hull was lit from below by
-# the whole sky in EEVEE (3.0 %). tropical_shallows (session 21: EEVEE's floor refracted by the detail
-# map as Cycles' is, node_groups/floor.py) 0.0106 / 0 % at 16 / 64 samples (SAMPLES; 4.5 0.0119 / 0 %).
+# The sample scenes inside the bound today, measured on 5.2 at 160x90, EEVEE 4 / Cycles 32 samples,
+# since the mirror directions are kept optics.REFLECTION_LIFT above the surface (session 24):
+# default 0.0056 / 0 %, boat 0.0126 / 1.0 %, deck 0.0109 / 0.9 %, helicopter 0.0039 / 0 %, storm
+# 0.0046 / 0.3 %, underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0006 / 0 %, fig5 0.0108 / 0 %,
+# fig6a 0.0066 / 0 %, fig6b 0.0067 / 0 %, fig7a 0.0115 / 0 %, fig7b 0.0093 / 0 %, fig8a 0.0037 / 0 %,
+# fig8b 0.0059 / 0 %; tropical_shallows 0.0107 / 0 % at 16 / 64 samples (SAMPLES). Before it (Cycles'
+# own 0.01) default was 0.0068 / 0.9 %, boat 1.7 %, deck 1.2 %. With the bare mirror below the
+# horizon the boat's hull was lit from below by the whole sky in EEVEE (3.0 %); tropical_shallows
+# needs EEVEE's floor refracted by the detail map as Cycles' is (session 21, node_groups/floor.py).
 def _from_5_2(name, measured):
     """A scene EEVEE draws inside the bound from Blender 5.2 on; ``measured`` what 5.0 and 4.5 gave.
-    In the default scene their screen-space reflection draws thin dark lines along the crests in
-    the middle distance, where a wave's back sends the view ray below the horizon, mirrored sky or
-    not (gone with EEVEE's ray tracing off; docs/light-model.md); 5.2 falls back to the world.
-    With the screen trace's precision at 0 (session 23) fig5, fig6b, fig7a and fig8b came inside
-    there too (5.0 0.0127 / 1.4 %, 0.0084 / 0.7 %, 0.0132 / 0.2 %, 0.0076 / 0.9 %; 4.5 fig5
-    0.0112 / 0.5 %)."""
+    The boat's cockpit is darker in their EEVEE (Cycles lights it with its sunlit inner walls, which
+    face away from the camera: docs/light-model.md, "The boat's cockpit"). The
+    middle-distance lines along the crests that kept default, deck, fig5, fig6b, fig7a and fig8b
+    out before (EEVEE's screen trace meeting the sea's own waves) went with the trace's precision
+    0 (session 23) and the mirror directions' lift (session 24): 5.0 default 0.0068 / 1.2 %, deck
+    0.0115 / 0.2 %; 4.5 0.0063 / 1.2 %, 0.0106 / 0 %."""
     reason = f"EEVEE before 5.2 is outside the bound here: {measured}"
     return pytest.param(name, marks=pytest.mark.skipif(compat.VERSION < (5, 2, 0), reason=reason))
 
@@ -50,9 +50,9 @@ SAMPLES = {"tropical_shallows": (16, 64)}
 @pytest.mark.parametrize(
     "name",
     [
-        _from_5_2("default", "5.0 0.0090 / 3.6 %, 4.5 0.0081 / 3.3 %"),
-        _from_5_2("boat", "5.0 0.0146 / 3.1 %, 4.5 0.0128 / 3.1 %"),
-        _from_5_2("deck", "5.0 0.0139 / 3.1 %, 4.5 0.0126 / 2.8 %"),
+        "default",
+        _from_5_2("boat", "5.0 0.0135 / 2.1 %, 4.5 0.0120 / 2.3 %"),
+        "deck",
         "helicopter",
         "storm",
         "underwater",
@@ -99,13 +99,16 @@ def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
 
 
 @pytest.mark.slow
-def test_the_middle_distance_agrees_at_twice_the_size(root, tmp_path):
-    """The sea's far reflection at 320x180 (EEVEE 16 / Cycles 16), where the screen trace's steps
-    decide it: fig7b 0.0120 / 0.6 % with the precision at 0 (render_setup), 0.0127 / 2.1 % at 1,
-    where EEVEE drew the second and third sixths of the rows 0.006-0.009 darker than Cycles."""
+@pytest.mark.parametrize("name", ["fig7a_no_refraction", "fig7b_refraction"])
+def test_the_middle_distance_agrees_at_twice_the_size(root, tmp_path, name):
+    """The sea's far reflection at 320x180 (EEVEE 16 / Cycles 16), where EEVEE's screen trace
+    decides it. Its rays that leave the sea's far waves low meet them again in the depth buffer
+    where Cycles' see the sky; the precision at 0 (render_setup) and mirror directions kept
+    optics.REFLECTION_LIFT above the surface take that out. fig7a: 0 % of blocks apart, against
+    4.2 % with Cycles' own 0.01, 9.8 % with that and precision 1; fig7b 2.1 % at precision 1."""
     import bpy
 
-    scene = scene_build.build_scene(load_scene(root / "sample_scenes" / "fig7b_refraction.toml"))
+    scene = scene_build.build_scene(load_scene(root / "sample_scenes" / f"{name}.toml"))
     px = {}
     try:
         for engine in ("EEVEE", "CYCLES"):

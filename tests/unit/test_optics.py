@@ -127,19 +127,26 @@ def test_formulas_evaluate_on_arrays():
     assert spec.shape == (100,) and np.all(np.isfinite(spec)) and np.all(spec >= 0)
 
 
-def test_a_normal_that_would_reflect_below_the_surface_is_bent_just_enough():
-    # Cycles' rule: the mirror direction of the view stays at least min(0.9 V.Ng, 0.01) above the
-    # surface. A view 80 degrees from the zenith and a normal tilted 10 degrees away from it would
-    # reflect into the water (R.Ng = -0.17); bent in the plane of N and Ng, R.Ng is exactly 0.01.
+@pytest.mark.parametrize(
+    ("view", "floor"),
+    [(80.0, 0.05), (88.0, 0.9 * math.cos(math.radians(88.0)))],  # the fixed floor, then 0.9 V.Ng
+)
+def test_a_normal_that_would_reflect_below_the_surface_is_bent_just_enough(view, floor):
+    # Cycles' rule with a higher floor: the mirror direction of the view stays at least
+    # min(0.9 V.Ng, 0.05) above the surface. A view 80 degrees from the zenith (V.Ng = 0.174) and a
+    # normal tilted 10 degrees away from it would reflect into the water (R.Ng = -0.17); bent in the
+    # plane of N and Ng, R.Ng is exactly 0.05. At 88 degrees (V.Ng = 0.0349) the floor is 0.0314:
+    # no mirror direction may be lower than 0.9 of the view's own.
     optics = node_groups.optics
     ng = np.array([0.0, 0.0, 1.0])
-    v = np.array([np.sin(np.radians(80)), 0.0, np.cos(np.radians(80))])
-    for tilt, bent in ((-10.0, True), (5.0, False)):
+    v = np.array([np.sin(np.radians(view)), 0.0, np.cos(np.radians(view))])
+    for tilt, bent in ((-10.0, True), (0.5, False)):
         n = np.array([np.sin(np.radians(tilt)), 0.0, np.cos(np.radians(tilt))])
         got = optics.valid_reflection_normal(ng, v, n)
         r = 2 * np.dot(got, v) * got - v
         if bent:
-            assert np.dot(r, ng) == pytest.approx(0.01, abs=1e-6) and abs(got[1]) < 1e-12
+            assert np.dot(r, ng) == pytest.approx(floor, abs=1e-6) and abs(got[1]) < 1e-12
+            assert np.linalg.norm(got) == pytest.approx(1.0)
         else:
             assert got == pytest.approx(n)  # a normal that already works is left alone
 
