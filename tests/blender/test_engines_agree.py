@@ -3,8 +3,8 @@
 Metric: mean absolute difference of the 8-bit PNGs (display values 0..1), and the share of
 5x5-pixel blocks whose mean differs by more than 0.05 in any channel (blocks average out
 the engines' different sampling noise). Measured here at 160x90, EEVEE 4 / Cycles 32
-samples on the default scene: mean 0.0068, blocks over 0.05: 0.9 %. The bounds
-(core/agreement.py) are about twice that.
+samples on the default scene: mean 0.0056, blocks over 0.05: 0 % (session 24; the bounds of
+core/agreement.py are 0.015 and 2 %).
 """
 
 from pathlib import Path
