@@ -11,7 +11,6 @@ from pathlib import Path
 
 import pytest
 
-from seawater_addon.blender import compat
 from seawater_addon.blender.batch import figures, render_setup, renderer, scene_build
 from seawater_addon.blender.look import images
 from seawater_addon.core import agreement
@@ -22,36 +21,31 @@ pytestmark = pytest.mark.render
 
 # The sample scenes inside the bound today, measured on 5.2 at 160x90, EEVEE 4 / Cycles 32 samples,
 # since the mirror directions are kept optics.REFLECTION_LIFT above the surface (session 24):
-# default 0.0056 / 0 %, boat 0.0126 / 1.0 %, deck 0.0109 / 0.9 %, helicopter 0.0039 / 0 %, storm
-# 0.0046 / 0.3 %, underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0006 / 0 %, fig5 0.0108 / 0 %,
-# fig6a 0.0066 / 0 %, fig6b 0.0067 / 0 %, fig7a 0.0115 / 0 %, fig7b 0.0093 / 0 %, fig8a 0.0037 / 0 %,
-# fig8b 0.0059 / 0 %; tropical_shallows 0.0107 / 0 % at 16 / 64 samples (SAMPLES). Before it (Cycles'
-# own 0.01) default was 0.0068 / 0.9 %, boat 1.7 %, deck 1.2 %. With the bare mirror below the
-# horizon the boat's hull was lit from below by the whole sky in EEVEE (3.0 %); tropical_shallows
-# needs EEVEE's floor refracted by the detail map as Cycles' is (session 21, node_groups/floor.py).
-def _from_5_2(name, measured):
-    """A scene EEVEE draws inside the bound from Blender 5.2 on; ``measured`` what 5.0 and 4.5 gave.
-    The boat's cockpit is darker in their EEVEE (Cycles lights it with its sunlit inner walls, which
-    face away from the camera: docs/light-model.md, "The boat's cockpit"). The
-    middle-distance lines along the crests that kept default, deck, fig5, fig6b, fig7a and fig8b
-    out before (EEVEE's screen trace meeting the sea's own waves) went with the trace's precision
-    0 (session 23) and the mirror directions' lift (session 24): 5.0 default 0.0068 / 1.2 %, deck
-    0.0115 / 0.2 %; 4.5 0.0063 / 1.2 %, 0.0106 / 0 %."""
-    reason = f"EEVEE before 5.2 is outside the bound here: {measured}"
-    return pytest.param(name, marks=pytest.mark.skipif(compat.VERSION < (5, 2, 0), reason=reason))
+# default 0.0056 / 0 %, deck 0.0109 / 0.9 %, helicopter 0.0039 / 0 %, storm 0.0046 / 0.3 %,
+# underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0006 / 0 %, fig5 0.0108 / 0 %, fig6a 0.0066 /
+# 0 %, fig6b 0.0067 / 0 %, fig7a 0.0115 / 0 %, fig7b 0.0093 / 0 %, fig8a 0.0037 / 0 %, fig8b 0.0059 /
+# 0 %; at 16 / 64 samples (SAMPLES) tropical_shallows 0.0107 / 0 % and boat 0.0084 / 1.2 %. Before
+# it (Cycles' own 0.01) default was 0.0068 / 0.9 %, boat 1.7 %, deck 1.2 %. With the bare mirror
+# below the horizon the boat's hull was lit from below by the whole sky in EEVEE (3.0 %);
+# tropical_shallows needs EEVEE's floor refracted by the detail map as Cycles' is (session 21,
+# node_groups/floor.py).
 
 
 # (EEVEE, Cycles) samples. A floor's caustics seen through the waves are a pattern finer than these
 # pixels: EEVEE's 4 samples alias it (0.0181 from Cycles at 128 samples), 16 converge (0.0091); Cycles
 # at 32 is itself 0.0114 from 128 (at 16 / 32, 5.2 gave 0.0133, 5.0 0.0130 and 4.5 0.0151).
-SAMPLES = {"tropical_shallows": (16, 64)}
+# The boat's cockpit is darker in EEVEE (Cycles lights it with its sunlit inner walls, which face
+# away from the camera: docs/light-model.md, "The boat's cockpit"); at 4 / 32 samples that put it
+# outside before Blender 5.2 (5.0 0.0135 / 2.1 %, 4.5 0.0120 / 2.3 %; 5.2 0.0126 / 1.0 %), at 16 / 64
+# inside on all three: 5.2 0.0084 / 1.2 %, 5.0 0.0085 / 1.6 %, 4.5 0.0076 / 1.6 % (session 25).
+SAMPLES = {"tropical_shallows": (16, 64), "boat": (16, 64)}
 
 
 @pytest.mark.parametrize(
     "name",
     [
         "default",
-        _from_5_2("boat", "5.0 0.0135 / 2.1 %, 4.5 0.0120 / 2.3 %"),
+        "boat",
         "deck",
         "helicopter",
         "storm",
