@@ -10,7 +10,23 @@ for the errata of the printed equations.
 
 from __future__ import annotations
 
-from .expr import PI, clamp, dot, exp, greater, maximum, minimum, mix, normalize, scale, sqrt, vexp, vmix
+from .expr import (
+    PI,
+    absolute,
+    clamp,
+    combine,
+    dot,
+    exp,
+    greater,
+    maximum,
+    minimum,
+    mix,
+    normalize,
+    scale,
+    sqrt,
+    vexp,
+    vmix,
+)
 from .groups import formula
 
 SHADER = "ShaderNodeTree"
@@ -56,6 +72,40 @@ def valid_reflection_normal(Ng, V, N):
     nz2 = clamp(0.25 * (b + side * root) / a, 0.0, 1.0)
     bent = scale(X, sqrt(1.0 - nz2)) + scale(Ng, sqrt(nz2))
     return normalize(vmix(bent, N, greater(dot(Ng, R), threshold)))
+
+
+# EEVEE's screen trace answers a mirror direction near the level, or below it, with the radiance
+# the camera saw where the ray meets the sea's farther waves; Cycles' ray meets them at a grazing
+# angle, where they mirror the sky, and is brighter there. The camera saw those waves at about its
+# own angle to the sea, so the steeper it looks down (V.z), the lower their Fresnel was and the
+# darker EEVEE's answer against Cycles'. The world along R alone (EEVEE's probe) is brighter than
+# Cycles' where the trace is right. EEVEE's material takes the share V.z, at most
+# EEVEE_SKY_SHARE_MAX, of its mirror from the world along R for directions under the band's low
+# end, fading to none at its high end. Measured against Cycles at 640x360 (blocks apart, none ->
+# this): `default` 2.4 -> 1.4 %, `boat` 2.6 -> 2.1 %, `fig5` 1.7 -> 1.6 %, `deck` 1.1 -> 1.0 %,
+# `fig6b` 0.7 -> 1.0 %. A share of 0.25 everywhere put `deck` at 1.8 % and `fig6b` at 1.4 %, V.z
+# uncapped `fig5` at 2.1 %, and more of the world made it worse (docs/light-model.md, session 26).
+EEVEE_SKY_BAND = (0.02, 0.08)
+EEVEE_SKY_SHARE_MAX = 0.25
+
+
+def eevee_sky_share(rz, vz):
+    """The share of the mirror reflection EEVEE's material takes from the world along R rather
+    than from its screen trace, for a mirror direction of height ``rz`` (R . z, world up) seen
+    from a view direction of height ``vz`` (V . z, towards the viewer)."""
+    lo, hi = EEVEE_SKY_BAND
+    return clamp(vz, 0.0, EEVEE_SKY_SHARE_MAX) * clamp((hi - rz) * (1.0 / (hi - lo)), 0.0, 1.0)
+
+
+def calm_sea(direction, ior):
+    """What a world whose sky is mirrored below the horizon (look/sky_below.py) shows along
+    ``direction``: the sky looked up along the direction mirrored into the upper half, times a
+    weight, 1 above the horizon and below it Schlick's F (Eq. 4) at the angle a calm sea of
+    refractive index ``ior`` meets the ray. Returns (lookup direction, weight)."""
+    z = dot(direction, (0.0, 0.0, 1.0))
+    mirrored = combine(dot(direction, (1.0, 0.0, 0.0)), dot(direction, (0.0, 1.0, 0.0)), absolute(z))
+    f, _f0 = fresnel(absolute(z), 1.0, ior)
+    return mirrored, maximum(greater(z, 0.0), f)
 
 
 def schlick_f0(n1, n2):

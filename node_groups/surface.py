@@ -27,7 +27,7 @@ from .expr import Sock, clamp, dot, equal, greater, maximum, normalize, scale, s
 from .groups import ensure_tree
 
 NAME = "SeaWater Surface"
-VERSION = 17  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
+VERSION = 18  # 5: Shader Through Volume and Volume outputs (Cycles depth colour)
 # 6: a FOAM debug channel (the foam coverage the shader mixes in)
 # 7: Slope Variance, the slopes the horizon sea's geometry handed on (Beckmann m^2 += it), and
 #    Detail Lost, where its pixels are too wide for the detail map
@@ -47,6 +47,8 @@ VERSION = 17  # 5: Shader Through Volume and Volume outputs (Cycles depth colour
 #     (the sea's In Water collection), where it is nearer than the floor: EEVEE's Beer-Lambert
 #     stops there
 # 17: the mirror direction is kept optics.REFLECTION_LIFT (0.05) above the surface, not 0.01
+# 18: Sky Mirror Weight: EEVEE's Shader Sky Below takes optics.eevee_sky_share of its mirror from
+#     the world along R, which the material adds (look/sky_below.py), for directions near the level
 
 # Debug channel -> what the emission shows. Vectors are encoded v * 0.5 + 0.5.
 DEBUG = {"F": 1, "D": 2, "G": 3, "SPECULAR": 4, "R": 5, "T": 6, "N": 7, "V": 8, "FRESNEL_VIEW": 9, "FOAM": 10}
@@ -98,6 +100,9 @@ OUTPUTS = (
     # the sky radiance the material adds in its place, looked up along T (look/sky_below.py).
     ("Shader Sky Below", "SHADER"),
     ("Sky Weight", "VECTOR"),
+    # EEVEE above the water: the weight of the world's radiance along R that the material adds to
+    # Shader Sky Below, whose traced mirror is that much weaker (optics.eevee_sky_share).
+    ("Sky Mirror Weight", "FLOAT"),
 )
 
 
@@ -233,12 +238,20 @@ def _build(tree):
     foam_bsdf = _shader(b, "ShaderNodeBsdfDiffuse", d + 4, Roughness=0.0, Normal=N_geo)
     b.link(gin.outputs["Foam Color"], foam_bsdf.inputs["Color"])
 
+    # EEVEE's material takes a share of the mirror near the level from the world along R (the
+    # material adds it: Sky Mirror Weight); its traced mirror keeps the rest.
+    sky_share = optics.eevee_sky_share(dot(R, (0.0, 0.0, 1.0)), dot(V, (0.0, 0.0, 1.0)))
+    glossy_traced = _shader(b, "ShaderNodeBsdfGlossy", d, Roughness=0.0, Normal=N)
+    glossy_traced.distribution = glossy.distribution
+    b.link(splat(1.0 - sky_share).socket, glossy_traced.inputs["Color"])
+
     def surface_shader(refraction_color, under, floor_plane=False, sky_below=False):
         """foam_mix(refl F Glossy + (1 - refl F)(refraction + body) + highlight), seen from below
         where ``under`` is 1; with ``floor_plane`` the refraction is, where Floor Plane is 1, the
         known floor: a diffuse lobe facing up (lit by the sun and sky at the surface, as the floor
         is through the water) of Floor Color times the water's transmittance. With ``sky_below``
-        there is no refraction from below: the material adds the sky there (Sky Weight)."""
+        there is no refraction from below: the material adds the sky there (Sky Weight), and the
+        mirror is the traced share of it (Sky Mirror Weight)."""
         above = 1.0 - under
         deep = vmix(deep_above, splat(1.0) - seen, under)
         # Light scattered back by the water body: a Lambertian lobe whose albedo is the water
@@ -287,7 +300,7 @@ def _build(tree):
         _pair(b, add_body, through, water_body.outputs["Shader"])
         _pair(b, refr_mix, water_body.outputs["Shader"], add_body.outputs["Shader"])
         fres = _shader(b, "ShaderNodeMixShader", d + 3, Fac=inp("Reflection") * F_view * above)
-        _pair(b, fres, refr_mix.outputs["Shader"], glossy.outputs["BSDF"])
+        _pair(b, fres, refr_mix.outputs["Shader"], (glossy_traced if sky_below else glossy).outputs["BSDF"])
         lit = _shader(b, "ShaderNodeAddShader", d + 4)
         _pair(b, lit, fres.outputs["Shader"], highlight.outputs["Emission"])
         foam_mix = _shader(b, "ShaderNodeMixShader", d + 5, Fac=foam_fac * above)
@@ -343,6 +356,9 @@ def _build(tree):
         b.link(term.socket, gout.inputs[name])
     b.link(sky_below, gout.inputs["Shader Sky Below"])
     b.link(scale(seen, below).socket, gout.inputs["Sky Weight"])
+    above = 1.0 - below  # the mirror's weight in surface_shader, times the share the world takes
+    mirror_weight = (1.0 - foam_fac * above) * inp("Reflection") * F_view * above * sky_share
+    b.link(mirror_weight.socket, gout.inputs["Sky Mirror Weight"])
     return tree
 
 

@@ -20,11 +20,12 @@ pytestmark = pytest.mark.render
 
 
 # The sample scenes inside the bound today, measured on 5.2 at 160x90, EEVEE 4 / Cycles 32 samples,
-# since the mirror directions are kept optics.REFLECTION_LIFT above the surface (session 24):
-# default 0.0056 / 0 %, deck 0.0109 / 0.9 %, helicopter 0.0039 / 0 %, storm 0.0046 / 0.3 %,
-# underwater 0.0047 / 0 %, fig3 0.0010 / 0.2 %, fig4 0.0006 / 0 %, fig5 0.0108 / 0 %, fig6a 0.0066 /
-# 0 %, fig6b 0.0067 / 0 %, fig7a 0.0115 / 0 %, fig7b 0.0093 / 0 %, fig8a 0.0037 / 0 %, fig8b 0.0059 /
-# 0 %; at 16 / 64 samples (SAMPLES) tropical_shallows 0.0107 / 0 % and boat 0.0084 / 1.2 %. Before
+# with EEVEE's share of a low mirror from the world (optics.eevee_sky_share, session 26): default
+# 0.0055 / 0 %, deck 0.0109 / 1.0 %, helicopter 0.0039 / 0 %, storm 0.0046 / 0 %, underwater 0.0047 /
+# 0 %, fig3 0.0010 / 0.2 %, fig4 0.0006 / 0 %, fig5 0.0107 / 0 %, fig6a 0.0066 / 0 %, fig6b 0.0066 /
+# 0 %, fig7a 0.0115 / 0 %, fig7b 0.0093 / 0 %, fig8a 0.0037 / 0 %, fig8b 0.0059 / 0 %; at 16 / 64
+# samples (SAMPLES) tropical_shallows 0.0107 / 0 % and boat 0.0081 / 1.2 %. Since session 24 the
+# mirror directions are kept optics.REFLECTION_LIFT above the surface; before
 # it (Cycles' own 0.01) default was 0.0068 / 0.9 %, boat 1.7 %, deck 1.2 %. With the bare mirror
 # below the horizon the boat's hull was lit from below by the whole sky in EEVEE (3.0 %);
 # tropical_shallows needs EEVEE's floor refracted by the detail map as Cycles' is (session 21,
@@ -93,13 +94,16 @@ def test_a_sample_scene_s_eevee_matches_cycles(root, tmp_path, name):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["fig7a_no_refraction", "fig7b_refraction"])
+@pytest.mark.parametrize("name", ["fig7a_no_refraction", "fig7b_refraction", "default"])
 def test_the_middle_distance_agrees_at_twice_the_size(root, tmp_path, name):
     """The sea's far reflection at 320x180 (EEVEE 16 / Cycles 16), where EEVEE's screen trace
     decides it. Its rays that leave the sea's far waves low meet them again in the depth buffer
     where Cycles' see the sky; the precision at 0 (render_setup) and mirror directions kept
     optics.REFLECTION_LIFT above the surface take that out. fig7a: 0 % of blocks apart, against
-    4.2 % with Cycles' own 0.01, 9.8 % with that and precision 1; fig7b 2.1 % at precision 1."""
+    4.2 % with Cycles' own 0.01, 9.8 % with that and precision 1; fig7b 2.1 % at precision 1.
+    default: the mirror directions near the level, where EEVEE's trace returns what the camera saw
+    of the farther waves, take a share from the world (optics.eevee_sky_share): 0.0085 / 1.0 %,
+    against 2.0 % without it."""
     import bpy
 
     scene = scene_build.build_scene(load_scene(root / "sample_scenes" / f"{name}.toml"))

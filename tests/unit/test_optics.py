@@ -178,3 +178,28 @@ def test_the_sky_under_a_flat_surface_is_snells_window_times_fresnel():
     irradiance = trapezoid((1.0 - f) * np.cos(theta_w) * 2.0 * math.pi * np.sin(theta_w), theta_w)
     assert node_groups.optics.sky_through_surface(n) == pytest.approx(irradiance / math.pi, rel=1e-4)
     assert node_groups.optics.sky_through_surface(n) == pytest.approx(0.525, abs=1e-3)
+
+
+@pytest.mark.parametrize(
+    ("rz", "vz", "share"),
+    [(-0.3, 0.1, 0.1), (0.0, 0.6, 0.25), (0.02, 0.1, 0.1), (0.05, 0.1, 0.05), (0.05, 0.3, 0.125), (0.08, 0.3, 0.0)],
+)
+def test_eevee_takes_the_view_s_height_of_a_low_mirror_from_the_world_up_to_a_quarter(rz, vz, share):
+    # Hand-derived from the band (0.02, 0.08) and the cap 0.25: a view 0.1 up takes 0.1 of a
+    # mirror under 0.02, one 0.6 up a quarter; at R.z = 0.05, halfway up the band, half of that
+    # (0.1 -> 0.05, 0.3 capped to 0.25 -> 0.125); none from 0.08 on.
+    assert O.eevee_sky_share(np.array(rz), np.array(vz)) == pytest.approx(share, abs=1e-12)
+
+
+@pytest.mark.parametrize("degrees_down", [10.0, 60.0])
+def test_the_calm_sea_shows_the_mirrored_sky_times_schlick_s_f_below_the_horizon(degrees_down):
+    # By hand, F0 = (0.333 / 2.333)^2 = 0.020373: 10 degrees down, (1 - sin 10)^5 = 0.82635^5 =
+    # 0.38531, F = 0.020373 + 0.979627 x 0.38531 = 0.39783; 60 degrees down, (1 - 0.86603)^5 =
+    # 4.314e-5, F = 0.020415. Above the horizon: the sky itself, weight 1, looked up unmirrored.
+    want = {10.0: 0.39783, 60.0: 0.020415}[degrees_down]
+    e = math.radians(degrees_down)
+    down = np.array([math.cos(e) * 0.6, math.cos(e) * 0.8, -math.sin(e)])
+    look, weight = O.calm_sea(down, WATER)
+    assert look == pytest.approx(down * [1.0, 1.0, -1.0]) and weight == pytest.approx(want, abs=5e-5)
+    look, weight = O.calm_sea(down * [1.0, 1.0, -1.0], WATER)
+    assert look == pytest.approx(down * [1.0, 1.0, -1.0]) and weight == 1.0

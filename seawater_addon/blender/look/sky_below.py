@@ -9,6 +9,11 @@ the material looks the sky up itself along the bent ray T of Eq. 3 and adds it, 
 surface group's Sky Weight ((1 - F) and Beer-Lambert on the view ray's way up), in place of the
 refraction closure from below. Cycles keeps tracing real rays. What the window shows of objects
 above the water is then the sky alone in EEVEE (docs/light-model.md).
+
+Above the water the same copy, looked up along the mirror direction R as the world shows it (a
+horizon sea's world mirrors the sky below the horizon: :func:`mirror_below_horizon`), takes the
+share optics.eevee_sky_share of EEVEE's reflection for mirror directions near the level, where
+its screen trace meets the sea's farther waves and returns what the camera saw there.
 """
 
 from __future__ import annotations
@@ -23,14 +28,17 @@ from .node_build import new_node
 expr, optics = node_groups.expr, node_groups.optics
 Sock = expr.Sock
 
-SKY = "SeaWater Sky Below"  # the copy of the world's sky, looked up along T
+SKY = "SeaWater Sky Below"  # the copy of the world's sky, looked up along T below, R above
+ALONG_R_MIRRORED = "SeaWater Sky Along R Mirrored"  # 1 where the world mirrors its sky below the horizon
+ALONG_R_IOR = "SeaWater Sky Along R IOR"  # the refractive index the world mirrors it with
+COPY_FRAME = "SeaWater Sky Copy Frame"  # holds the nodes of the copy of the sky (_build)
 MIRROR = "SeaWater Sky Mirror"  # the world's view direction with z >= 0 (mirror_below_horizon)
 CALM_SEA = "SeaWater Sky Calm Sea"  # the sky times F below the horizon (mirror_below_horizon)
 CALM_SEA_IOR = "SeaWater Sky Calm Sea IOR"  # the sea's refractive index that F is Schlick's for
 CALM_SEA_FRAME = "SeaWater Sky Calm Sea Frame"  # holds every node mirror_below_horizon added
 ADD = shading.SKY_BELOW  # Shader Sky Below + the sky's emission: EEVEE's output reads it
 RADIANCE, EMISSION = SKY + " Radiance", SKY + " Emission"
-_NODES = (SKY, RADIANCE, EMISSION, ADD)
+_NODES = (SKY, ALONG_R_MIRRORED, ALONG_R_IOR, RADIANCE, EMISSION, ADD)
 # What a Sky Texture node has beyond every shader node: its model and its sun, copied as they are.
 _NODE_BASE = {p.identifier for p in bpy.types.ShaderNode.bl_rna.properties}
 
@@ -85,15 +93,13 @@ def mirror_below_horizon(nt, tex, ior):
     before = {n.name for n in nt.nodes}
     b = expr.Builder(nt, x0=tex.location.x - 1000.0)
     view = Sock(b, b.node("ShaderNodeTexCoord").outputs["Generated"], vector=True)  # a world's: the view direction
-    z = expr.dot(view, (0.0, 0.0, 1.0))
-    mirror = expr.combine(expr.dot(view, (1.0, 0.0, 0.0)), expr.dot(view, (0.0, 1.0, 0.0)), expr.absolute(z))
-    mirror.socket.node.name = mirror.socket.node.label = MIRROR
-    b.link(mirror.socket, shading.input_socket(tex, "Vector"))
     n = b.node("ShaderNodeValue")
     n.name, n.label = CALM_SEA_IOR, "Sea IOR"
     n.outputs[0].default_value = ior
-    f, _f0 = optics.fresnel(expr.absolute(z), 1.0, Sock(b, n.outputs[0]))
-    seen = expr.scale(Sock(b, tex.outputs["Color"], vector=True), expr.maximum(expr.greater(z, 0.0), f))
+    mirror, weight = optics.calm_sea(view, Sock(b, n.outputs[0]))
+    mirror.socket.node.name = mirror.socket.node.label = MIRROR
+    b.link(mirror.socket, shading.input_socket(tex, "Vector"))
+    seen = expr.scale(Sock(b, tex.outputs["Color"], vector=True), weight)
     seen.socket.node.name = seen.socket.node.label = CALM_SEA
     for link in list(tex.outputs["Color"].links):  # the Background it fed
         if link.to_node != seen.socket.node:
@@ -142,20 +148,26 @@ def unmirror(nt):
 
 def show_sky(material, world) -> bool:
     """Let ``material`` (a sea material) show ``world``'s sky from under the water in EEVEE, looked
-    up along the bent ray; True where it does. Where the world is not one :func:`world_background`
-    can copy, the copy goes and EEVEE keeps its own refraction. Run again after the world changed
-    (:func:`follow`): it changes only what differs, so an unchanged world recompiles nothing."""
+    up along the bent ray, and from above take its share of a low mirror from it
+    (optics.eevee_sky_share); True where it does. Where the world is not one
+    :func:`world_background` can copy, the copy goes and EEVEE keeps its own refraction and trace.
+    Run again after the world changed (:func:`follow`): it changes only what differs, so an
+    unchanged world recompiles nothing."""
     group = shading.surface_node(material)
-    if group is None or "Sky Weight" not in group.outputs:  # not a sea material, or one not yet migrated
+    if group is None or "Sky Mirror Weight" not in group.outputs:  # not a sea material, or one not yet migrated
         return False
     nt = material.node_tree
     found = world_background(world)
     sky = nt.nodes.get(SKY)
     kind = None if found is None else "ShaderNodeRGB" if isinstance(found[0], tuple) else "ShaderNodeTexSky"
-    if (sky.bl_idname if sky is not None else None) != kind:
-        for name in _NODES:
-            if name in nt.nodes:
-                nt.nodes.remove(nt.nodes[name])
+    # A material made with surface group 17 or older has no copy along R: the whole copy is built again.
+    incomplete = kind is not None and any(name not in nt.nodes for name in _NODES)
+    if (sky.bl_idname if sky is not None else None) != kind or incomplete:
+        frame = nt.nodes.get(COPY_FRAME)
+        for node in [n for n in nt.nodes if n.name in _NODES or (frame is not None and n.parent == frame)]:
+            nt.nodes.remove(node)
+        if frame is not None:
+            nt.nodes.remove(frame)
         if kind is not None:
             _build(nt, group, kind)
         shading.wire_outputs(material)
@@ -169,6 +181,10 @@ def show_sky(material, world) -> bool:
         for prop in source.bl_rna.properties:
             if prop.identifier not in _NODE_BASE and not prop.is_readonly:
                 _set(sky, prop.identifier, getattr(source, prop.identifier))
+    # As the world shows it: a world mirrored before its index was a node keeps 1.333 (mirror_below_horizon).
+    mirrored, ior = is_mirrored(world), calm_sea_ior(world)
+    _set(nt.nodes[ALONG_R_MIRRORED].outputs[0], "default_value", 1.0 if mirrored else 0.0)
+    _set(nt.nodes[ALONG_R_IOR].outputs[0], "default_value", 1.333 if ior is None else ior)
     _set(nt.nodes[EMISSION].inputs["Strength"], "default_value", strength)
     return True
 
@@ -191,22 +207,40 @@ def _set(owner, attr, value):
 
 
 def _build(nt, group, kind):
-    """sky(T) x Sky Weight as emission, added to Shader Sky Below."""
-    sky = new_node(nt, kind)
+    """sky x (Sky Weight + Sky Mirror Weight) as emission, added to Shader Sky Below. The sky is
+    looked up along T from under the water (Backfacing), where only Sky Weight is not 0, and
+    above it along R as the world shows it (mirrored below the horizon where the world is:
+    optics.calm_sea, switched by the ALONG_R_MIRRORED value), where only Sky Mirror Weight is not
+    0: one copy serves both (each Sky Texture costs EEVEE its own precomputed table per frame)."""
+    before = {n.name for n in nt.nodes}
+    b = expr.Builder(nt, x0=-400.0)
+    values = []
+    for name, label in ((ALONG_R_MIRRORED, "Sky mirrored below the horizon"), (ALONG_R_IOR, "Sea IOR")):
+        n = b.node("ShaderNodeValue", depth=0)
+        n.name, n.label = name, label
+        values.append(Sock(b, n.outputs[0]))
+    mirrored, ior = values
+    R = Sock(b, group.outputs["R"], vector=True)
+    calm, calm_weight = optics.calm_sea(R, ior)
+    below = Sock(b, b.node("ShaderNodeNewGeometry", depth=0).outputs["Backfacing"])
+    sky = b.node(kind, depth=b.depth(calm, below) + 2)
     sky.name = sky.label = SKY
-    sky.location = (700, -900)
     if kind == "ShaderNodeTexSky":
-        nt.links.new(group.outputs["T"], shading.input_socket(sky, "Vector"))
-    radiance = new_node(nt, "ShaderNodeVectorMath")
-    radiance.operation = "MULTIPLY"
-    radiance.name = radiance.label = RADIANCE
-    radiance.location = (900, -900)
-    nt.links.new(sky.outputs["Color"], radiance.inputs[0])
-    nt.links.new(group.outputs["Sky Weight"], radiance.inputs[1])
+        along = expr.vmix(expr.vmix(R, calm, mirrored), Sock(b, group.outputs["T"], vector=True), below)
+        nt.links.new(along.socket, shading.input_socket(sky, "Vector"))
+    mirror_weight = expr.mix(1.0, calm_weight, mirrored) * Sock(b, group.outputs["Sky Mirror Weight"])
+    weight = Sock(b, group.outputs["Sky Weight"], vector=True) + expr.splat(mirror_weight)
+    radiance = Sock(b, sky.outputs["Color"], vector=True) * weight
+    radiance.socket.node.name = radiance.socket.node.label = RADIANCE
+    frame = nt.nodes.new("NodeFrame")  # what a rebuild takes away, and the artist sees as one
+    frame.name, frame.label = COPY_FRAME, "SeaWater: the world's sky along T from below, along R from above"
+    for node in [n for n in nt.nodes if n.name not in before and n != frame]:
+        node.parent = frame
+        node.location.y -= 900.0
     emission = new_node(nt, "ShaderNodeEmission")  # radiance = colour x strength, as a Background's
     emission.name = emission.label = EMISSION
     emission.location = (1050, -900)
-    nt.links.new(radiance.outputs["Vector"], emission.inputs["Color"])
+    nt.links.new(radiance.socket, emission.inputs["Color"])
     add = new_node(nt, "ShaderNodeAddShader")
     add.name = add.label = ADD
     add.location = (1200, -800)
