@@ -3,7 +3,8 @@
 Measured on the world alone (a camera and the sky), Cycles: the radiance a view ray meets
 at an angle below the horizon over the radiance at the same angle above it is Schlick's F at that
 angle, hand-derived with F0 = ((1.333 - 1) / (1.333 + 1))^2 = 0.02037:
-  10 degrees down: cos = sin(10 deg) = 0.17365, F = F0 + (1 - F0)(1 - 0.17365)^5 = 0.3982;
+  10 degrees down: cos = sin(10 deg) = 0.17365, F = F0 + (1 - F0)(1 - 0.17365)^5
+    = 0.02037 + 0.97963 x 0.38531 = 0.3978;
   60 degrees down: F = F0 + (1 - F0)(1 - 0.86603)^5 = 0.02041.
 """
 
@@ -58,7 +59,7 @@ def _radiance(scene, elevation_degrees, tmp_path):
     return images.read_image(path)[..., :3].mean(axis=(0, 1))
 
 
-@pytest.mark.parametrize(("degrees", "fresnel"), [(10.0, 0.3982), (60.0, 0.02041)])
+@pytest.mark.parametrize(("degrees", "fresnel"), [(10.0, 0.3978), (60.0, 0.02041)])
 def test_below_the_horizon_the_world_is_the_sky_times_schlick_s_f(world_only, tmp_path, degrees, fresnel):
     above = _radiance(world_only, degrees, tmp_path)
     below = _radiance(world_only, -degrees, tmp_path)
