@@ -54,9 +54,9 @@ def test_eevee_s_share_of_the_mirror_from_the_world_is_the_world_s_own_reflectio
     sea_rows = slice(45, 90)  # the camera looks at the horizon: the lower half is sea
     same, broken, missing = (np.abs(x - probe_only)[sea_rows].mean() for x in (shared, unmirrored, no_copy))
     print(f"with the share against the probe alone: {same:.5f}; unmirrored: {broken:.5f}; no copy: {missing:.5f}")
-    # Measured: 4.2e-5 (5.2), 3e-5 (5.0), 4e-5 (4.5); unmirrored 0.0011, 0.0010, 0.00017 (4.5's
-    # sky is not dark below the horizon). The share is at most a quarter, of the mirror directions
-    # under 0.08 alone.
+    # Measured: 4e-5 on 5.2, 5.0 and 4.5; no copy 0.005; unmirrored 0.0010 on 5.2 and 5.0, 0.00017
+    # on 4.5, whose sky is not dark below the horizon. The share is at most a quarter, of the
+    # mirror directions under 0.08 alone.
     assert same < 3e-4
     assert missing > 10.0 * same
     assert bpy.app.version < (5, 0, 0) or broken > 10.0 * same
