@@ -63,12 +63,13 @@ def test_eevee_s_share_of_the_mirror_from_the_world_is_the_world_s_own_reflectio
 
 
 def test_a_material_made_before_the_copy_along_r_gets_it_whole_and_once(scene):
-    """A sea material of surface group 17 held the copy of the world along T alone: the next
-    look at the world (a file load's first depsgraph update runs it) builds the rest, and a
-    second look changes nothing."""
+    """A sea material of surface group 17 held the copy of the world along T alone: the re-derive
+    a file load runs on its seas (derive.on_load: update_sea) builds the whole copy, and a second
+    look at the world changes nothing."""
     import bpy
 
     from seawater_addon.blender import compat
+    from seawater_addon.blender.sea import derive
 
     world = compat.new_world("sky for a made-before material")
     tex = world.node_tree.nodes.new("ShaderNodeTexSky")
@@ -84,7 +85,7 @@ def test_a_material_made_before_the_copy_along_r_gets_it_whole_and_once(scene):
     for node in [n for n in nt.nodes if n.parent == frame]:  # as group 17's materials were
         nt.nodes.remove(node)
     nt.nodes.remove(frame)
-    assert sky_below.show_sky(material, world)
+    assert derive.update_sea(bpy.context.active_object, scene)
     assert sorted(n.bl_idname for n in nt.nodes) == fresh
     sky = nt.nodes[sky_below.SKY]
     assert sky.bl_idname == "ShaderNodeTexSky" and shading.input_socket(sky, "Vector").links

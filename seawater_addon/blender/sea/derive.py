@@ -43,6 +43,7 @@ def update_sea(obj, scene=None) -> bool:
             shading.link_object_path(material.node_tree)
             shading.upgrade_detail_taps(material.node_tree)
             floor_look.upgrade_caustics_taps(material)
+            sky_below.show_sky(material, scene.world)  # a file load's re-derive: older copies of the sky
         if shading.surface_node(material) is not None and shading.DETAIL_TILE in material:
             shading.derive_material(material, params, scene)
             sea_object.set_map_band(obj, material)
