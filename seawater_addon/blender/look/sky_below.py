@@ -211,7 +211,8 @@ def _build(nt, group, kind):
     looked up along T from under the water (Backfacing), where only Sky Weight is not 0, and
     above it along R as the world shows it (mirrored below the horizon where the world is:
     optics.calm_sea, switched by the ALONG_R_MIRRORED value), where only Sky Mirror Weight is not
-    0: one copy serves both (each Sky Texture costs EEVEE its own precomputed table per frame)."""
+    0: one copy serves both (a second Sky Texture for R cost the sea's EEVEE frame 0.3 s of
+    3.55 at 160x90, docs/light-model.md, session 26)."""
     before = {n.name for n in nt.nodes}
     b = expr.Builder(nt, x0=-400.0)
     values = []
