@@ -6,7 +6,9 @@ With ray tracing off, EEVEE's reflections come from the world's probe, so the ma
 share of them from its copy of the world, mirrored below the horizon as the world is, must change
 nothing. The default scene's waves send many mirror directions near the level and below it: the
 share taken and nothing added in its place shows there, as does (in 5.x, whose sky is dark below
-the horizon) a copy that forgot the world's mirror.
+the horizon) a copy that forgot the mirror (the sky looked up along R itself). A world that is not
+mirrored (an HDRI's ground) differs from the copy below the horizon, as it differs from the sea
+Cycles' rays meet there: test_hdri_world.py measures that against Cycles.
 """
 
 from pathlib import Path
@@ -42,9 +44,10 @@ def test_eevee_s_share_of_the_mirror_from_the_world_is_the_world_s_own_reflectio
         nt.links.new(shading.surface_node(sea.active_material).outputs["Shader"], out)  # no share
         probe_only = render("probe_only")
         nt.links.new(nt.nodes[sky_below.ADD].outputs["Shader"], out)
-        nt.nodes[sky_below.ALONG_R_MIRRORED].outputs[0].default_value = 0.0
+        group = shading.surface_node(sea.active_material)
+        nt.links.new(group.outputs["R"], shading.input_socket(nt.nodes[sky_below.SKY], "Vector"))
         unmirrored = render("unmirrored")
-        for link in list(shading.surface_node(sea.active_material).outputs["Sky Mirror Weight"].links):
+        for link in list(group.outputs["Sky Mirror Weight"].links):
             to = link.to_socket  # the share taken from the trace, nothing in its place
             nt.links.remove(link)
             to.default_value = 0.0
@@ -62,10 +65,12 @@ def test_eevee_s_share_of_the_mirror_from_the_world_is_the_world_s_own_reflectio
     assert bpy.app.version < (5, 0, 0) or broken > 10.0 * same
 
 
-def test_a_material_made_before_the_copy_along_r_gets_it_whole_and_once(scene):
-    """A sea material of surface group 17 held the copy of the world along T alone: the re-derive
-    a file load runs on its seas (derive.on_load: update_sea) builds the whole copy, and a second
-    look at the world changes nothing."""
+@pytest.mark.parametrize("made", ["group 17", "session 26"])
+def test_a_material_made_before_the_copy_along_r_gets_it_whole_and_once(scene, made):
+    """A sea material of surface group 17 held the copy of the world along T alone, one of session
+    26 a switch (sky_below.STALE) to the world's own sky below the horizon: the re-derive a file
+    load runs on its seas (derive.on_load: update_sea) builds the whole copy, and a second look at
+    the world changes nothing."""
     import bpy
 
     from seawater_addon.blender import compat
@@ -82,14 +87,19 @@ def test_a_material_made_before_the_copy_along_r_gets_it_whole_and_once(scene):
     assert sky_below.show_sky(material, world)
     fresh = sorted(n.bl_idname for n in nt.nodes)
     frame = nt.nodes[sky_below.COPY_FRAME]
-    for node in [n for n in nt.nodes if n.parent == frame]:  # as group 17's materials were
-        nt.nodes.remove(node)
-    nt.nodes.remove(frame)
+    if made == "group 17":
+        for node in [n for n in nt.nodes if n.parent == frame]:
+            nt.nodes.remove(node)
+        nt.nodes.remove(frame)
+    else:
+        switch = nt.nodes.new("ShaderNodeValue")
+        switch.name, switch.parent = sky_below.STALE, frame
     assert derive.update_sea(bpy.context.active_object, scene)
+    assert sky_below.STALE not in nt.nodes
     assert sorted(n.bl_idname for n in nt.nodes) == fresh
     sky = nt.nodes[sky_below.SKY]
     assert sky.bl_idname == "ShaderNodeTexSky" and shading.input_socket(sky, "Vector").links
-    assert nt.nodes[sky_below.ALONG_R_MIRRORED].outputs[0].default_value == 1.0  # the world mirrors its sky
+    assert nt.nodes[sky_below.ALONG_R_IOR].outputs[0].default_value == pytest.approx(1.333)
     assert nt.nodes[shading.OUTPUTS["EEVEE"]].inputs["Surface"].links[0].from_node.name == sky_below.ADD
     links = len(nt.links)
     assert sky_below.show_sky(material, world)

@@ -201,3 +201,30 @@ def test_lighting_panel_offers_the_sky_below_the_horizon(scene):
     finally:
         scene.world = before
         bpy.data.worlds.remove(world)
+
+
+def test_lighting_panel_says_when_eevee_cannot_copy_the_sky(scene):
+    """A world the sea's material cannot copy (look/sky_below.world_background: here a Noise
+    Texture) gets a line saying so, as EEVEE then shows it unbent from under the water; a
+    constant colour does not."""
+    from seawater_addon.blender import compat
+    from seawater_addon.blender.look import shading
+
+    mat = shading.sea_material()
+    obj = sea_object.create_sea(scene.collection, SeaParams(extent="PATCH", resolution=8, waves=2), material=mat)
+    before, world = scene.world, compat.new_world("panel noise")
+    scene.world = world
+
+    def labels():
+        log = []
+        panels.SEAWATER_PT_lighting.draw(type("P", (), {"layout": Recorder(log)})(), Ctx(obj, scene))
+        return [text for kind, text in log if kind == "label" and text and "not copied" in text]
+
+    try:
+        assert labels() == []
+        noise = world.node_tree.nodes.new("ShaderNodeTexNoise")
+        world.node_tree.links.new(noise.outputs["Color"], world.node_tree.nodes["Background"].inputs["Color"])
+        assert labels() == ["EEVEE under water: this sky is not copied"]
+    finally:
+        scene.world = before
+        bpy.data.worlds.remove(world)

@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+from world_copy import shown_sky
 
 from seawater_addon.blender.batch import renderer, scene_build, session
 from seawater_addon.blender.look import images
@@ -137,32 +138,26 @@ def test_an_added_sea_shows_the_scene_s_world_from_below_and_follows_its_edits(s
     bg = world.node_tree.nodes["Background"]
     bg.inputs["Color"].default_value = (0.05, 0.05, 0.05, 1.0)
     assert bpy.ops.seawater.add_sea(extent="PATCH", resolution=16, waves=4) == {"FINISHED"}
-    nt = bpy.context.active_object.active_material.node_tree
+    material = bpy.context.active_object.active_material
+    nt = material.node_tree
 
-    def shown():
-        bpy.context.view_layer.update()  # the depsgraph handler runs
-        sky = nt.nodes.get(sky_below.SKY)
-        eevee = nt.nodes[shading.OUTPUTS["EEVEE"]].inputs["Surface"].links[0].from_node.name
-        assert (eevee == sky_below.ADD) == (sky is not None)
-        return sky
-
-    assert tuple(shown().outputs["Color"].default_value) == pytest.approx((0.05, 0.05, 0.05, 1.0))
+    assert tuple(shown_sky(material).outputs["Color"].default_value) == pytest.approx((0.05, 0.05, 0.05, 1.0))
     bg.inputs["Color"].default_value = (0.2, 0.3, 0.4, 1.0)
     bg.inputs["Strength"].default_value = 2.0
-    assert tuple(shown().outputs["Color"].default_value) == pytest.approx((0.2, 0.3, 0.4, 1.0))
+    assert tuple(shown_sky(material).outputs["Color"].default_value) == pytest.approx((0.2, 0.3, 0.4, 1.0))
     assert nt.nodes[sky_below.EMISSION].inputs["Strength"].default_value == 2.0
     tex = world.node_tree.nodes.new("ShaderNodeTexSky")
     tex.sun_elevation = 0.3
     world.node_tree.links.new(tex.outputs["Color"], bg.inputs["Color"])
-    sky = shown()
+    sky = shown_sky(material)
     assert sky.bl_idname == "ShaderNodeTexSky" and sky.sky_type == tex.sky_type
     assert sky.sun_elevation == pytest.approx(0.3) and shading.input_socket(sky, "Vector").links  # along T
     noise = world.node_tree.nodes.new("ShaderNodeTexNoise")  # not a sky the material copies
     world.node_tree.links.new(noise.outputs["Color"], bg.inputs["Color"])
-    assert shown() is None
+    assert shown_sky(material) is None
     # Later edits that leave the sky as it is change nothing (each change recompiles EEVEE's shader).
     link = nt.nodes[shading.OUTPUTS["EEVEE"]].inputs["Surface"].links[0].as_pointer()
     noise.inputs["Scale"].default_value = 3.0
-    assert shown() is None
+    assert shown_sky(material) is None
     assert nt.nodes[shading.OUTPUTS["EEVEE"]].inputs["Surface"].links[0].as_pointer() == link
     bpy.data.worlds.remove(world)

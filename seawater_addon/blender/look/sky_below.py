@@ -4,16 +4,19 @@
 The sea's EEVEE material is a thin interface (look/shading.py), and EEVEE refracts a thin
 surface's rays without bending them: from 3 m down it showed the sky 37-49 degrees from the
 zenith where the bent rays (and Cycles) see 53-90, and the window came out ~0.08 too dark. Where
-the world is one the material can copy (a Background of a constant colour or of a Sky Texture),
-the material looks the sky up itself along the bent ray T of Eq. 3 and adds it, weighted by the
+the world is one the material can copy (a Background of a constant colour, of a Sky Texture, or
+of an Environment Texture, an HDRI, looked up along the view direction or through a Mapping of
+it), the material looks the sky up itself along the bent ray T of Eq. 3 and adds it, weighted by the
 surface group's Sky Weight ((1 - F) and Beer-Lambert on the view ray's way up), in place of the
 refraction closure from below. Cycles keeps tracing real rays. What the window shows of objects
 above the water is then the sky alone in EEVEE (docs/light-model.md).
 
-Above the water the same copy, looked up along the mirror direction R as the world shows it (a
-horizon sea's world mirrors the sky below the horizon: :func:`mirror_below_horizon`), takes the
-share optics.eevee_sky_share of EEVEE's reflection for mirror directions near the level, where
-its screen trace meets the sea's farther waves and returns what the camera saw there.
+Above the water the same copy takes the share optics.eevee_sky_share of EEVEE's reflection for
+mirror directions near the level, where its screen trace meets the sea's farther waves and
+returns what the camera saw there. It is looked up along the mirror direction R and, below the
+horizon, as a calm sea reflects the sky (optics.calm_sea): what Cycles' ray meets there is more
+sea, seen at a grazing angle, whatever the world shows below its horizon (a physical sky's dark,
+an HDRI's ground). A horizon sea's world is mirrored the same way (:func:`mirror_below_horizon`).
 """
 
 from __future__ import annotations
@@ -29,8 +32,8 @@ expr, optics = node_groups.expr, node_groups.optics
 Sock = expr.Sock
 
 SKY = "SeaWater Sky Below"  # the copy of the world's sky, looked up along T below, R above
-ALONG_R_MIRRORED = "SeaWater Sky Along R Mirrored"  # 1 where the world mirrors its sky below the horizon
-ALONG_R_IOR = "SeaWater Sky Along R IOR"  # the refractive index the world mirrors it with
+ALONG_R_IOR = "SeaWater Sky Along R IOR"  # the index of the calm sea the copy along R shows below the horizon
+STALE = "SeaWater Sky Along R Mirrored"  # session 26's switch to the world's own sky below the horizon
 COPY_FRAME = "SeaWater Sky Copy Frame"  # holds the nodes of the copy of the sky (_build)
 MIRROR = "SeaWater Sky Mirror"  # the world's view direction with z >= 0 (mirror_below_horizon)
 CALM_SEA = "SeaWater Sky Calm Sea"  # the sky times F below the horizon (mirror_below_horizon)
@@ -38,16 +41,21 @@ CALM_SEA_IOR = "SeaWater Sky Calm Sea IOR"  # the sea's refractive index that F 
 CALM_SEA_FRAME = "SeaWater Sky Calm Sea Frame"  # holds every node mirror_below_horizon added
 ADD = shading.SKY_BELOW  # Shader Sky Below + the sky's emission: EEVEE's output reads it
 RADIANCE, EMISSION = SKY + " Radiance", SKY + " Emission"
-_NODES = (SKY, ALONG_R_MIRRORED, ALONG_R_IOR, RADIANCE, EMISSION, ADD)
-# What a Sky Texture node has beyond every shader node: its model and its sun, copied as they are.
+MAPPING = SKY + " Mapping"  # an Environment Texture's copy: the world's Mapping of the direction
+_NODES = (SKY, ALONG_R_IOR, RADIANCE, EMISSION, ADD)
+_KINDS = ("ShaderNodeTexSky", "ShaderNodeTexEnvironment")  # the textures a copy can be of
+_MAPPING_INPUTS = ("Location", "Rotation", "Scale")
+# What a texture node has beyond every shader node (a Sky Texture's model and sun, an Environment
+# Texture's image and projection): copied as they are (_copy_settings).
 _NODE_BASE = {p.identifier for p in bpy.types.ShaderNode.bl_rna.properties}
 
 
 def world_background(world):
-    """(colour or Sky Texture node, strength) of a world the material can copy, or None: its
-    World Output's surface is a Background whose strength is a constant and whose colour is a
-    constant or a Sky Texture with its default direction (or mirrored below the horizon, and
-    there weighted by F: :func:`mirror_below_horizon`)."""
+    """(colour, Sky Texture or Environment Texture node, strength) of a world the material can
+    copy, or None: its World Output's surface is a Background whose strength is a constant and
+    whose colour is a constant, a Sky Texture with its default direction (or mirrored below the
+    horizon, and there weighted by F: :func:`mirror_below_horizon`), or an Environment Texture
+    with its default direction or a Mapping of it (:func:`world_mapping`)."""
     if world is None or not compat.renders_nodes(world):  # 4.5's colour-only world: not copied
         return None
     nt = world.node_tree
@@ -64,6 +72,8 @@ def world_background(world):
     tex = color.links[0].from_node
     if tex.name == CALM_SEA and tex.inputs[0].links:  # below the horizon only: T points up
         tex = tex.inputs[0].links[0].from_node
+    if tex.bl_idname == "ShaderNodeTexEnvironment":
+        return (tex, strength) if world_mapping(tex) is not False else None
     if tex.bl_idname != "ShaderNodeTexSky":
         return None
     # By identifier: 5.2 finds no input by name on a Sky Texture its tree has not yet updated.
@@ -71,6 +81,24 @@ def world_background(world):
     if vector and vector[0].from_node.name != MIRROR:  # T points up: the mirror changes nothing there
         return None
     return tex, strength
+
+
+def world_mapping(tex):
+    """The Mapping node between a world's view direction and its texture ``tex``; None where the
+    texture reads the direction itself (its Vector unlinked, or linked to a Texture Coordinate's
+    Generated: a world's view direction), False where it reads anything else (not copied)."""
+    links = shading.input_socket(tex, "Vector").links
+    if not links:
+        return None
+    node, socket = links[0].from_node, links[0].from_socket
+    if node.bl_idname == "ShaderNodeTexCoord":
+        return None if socket.identifier == "Generated" else False
+    if node.bl_idname != "ShaderNodeMapping" or any(shading.input_socket(node, k).links for k in _MAPPING_INPUTS):
+        return False
+    links = shading.input_socket(node, "Vector").links
+    if not links or links[0].from_node.bl_idname != "ShaderNodeTexCoord":
+        return False
+    return node if links[0].from_socket.identifier == "Generated" else False
 
 
 def mirror_below_horizon(nt, tex, ior):
@@ -126,7 +154,7 @@ def calm_sea_ior(world):
 def sky_texture(world):
     """The world's Sky Texture where :func:`mirror_below_horizon` can mirror it (or has), else None."""
     found = world_background(world)
-    return None if found is None or isinstance(found[0], tuple) else found[0]
+    return found[0] if found is not None and getattr(found[0], "bl_idname", None) == "ShaderNodeTexSky" else None
 
 
 def unmirror(nt):
@@ -159,12 +187,15 @@ def show_sky(material, world) -> bool:
     nt = material.node_tree
     found = world_background(world)
     sky = nt.nodes.get(SKY)
-    kind = None if found is None else "ShaderNodeRGB" if isinstance(found[0], tuple) else "ShaderNodeTexSky"
-    # A material made with surface group 17 or older has no copy along R: the whole copy is built again.
-    incomplete = kind is not None and any(name not in nt.nodes for name in _NODES)
+    kind = None if found is None else "ShaderNodeRGB" if isinstance(found[0], tuple) else found[0].bl_idname
+    # A material made with surface group 17 or older has no copy along R, one of session 26 its STALE
+    # switch: the whole copy is built again.
+    names = (*_NODES, MAPPING) if kind == "ShaderNodeTexEnvironment" else _NODES
+    incomplete = kind is not None and (any(name not in nt.nodes for name in names) or STALE in nt.nodes)
     if (sky.bl_idname if sky is not None else None) != kind or incomplete:
         frame = nt.nodes.get(COPY_FRAME)
-        for node in [n for n in nt.nodes if n.name in _NODES or (frame is not None and n.parent == frame)]:
+        gone = (*names, STALE)
+        for node in [n for n in nt.nodes if n.name in gone or (frame is not None and n.parent == frame)]:
             nt.nodes.remove(node)
         if frame is not None:
             nt.nodes.remove(frame)
@@ -178,13 +209,13 @@ def show_sky(material, world) -> bool:
     if isinstance(source, tuple):
         _set(sky.outputs["Color"], "default_value", source)
     else:
-        for prop in source.bl_rna.properties:
-            if prop.identifier not in _NODE_BASE and not prop.is_readonly:
-                _set(sky, prop.identifier, getattr(source, prop.identifier))
-    # As the world shows it: a world mirrored before its index was a node keeps 1.333 (mirror_below_horizon).
-    mirrored, ior = is_mirrored(world), calm_sea_ior(world)
-    _set(nt.nodes[ALONG_R_MIRRORED].outputs[0], "default_value", 1.0 if mirrored else 0.0)
-    _set(nt.nodes[ALONG_R_IOR].outputs[0], "default_value", 1.333 if ior is None else ior)
+        _copy_settings(source, sky)
+    if kind == "ShaderNodeTexEnvironment":
+        _copy_mapping(world_mapping(source), nt.nodes[MAPPING])
+    # Below the horizon the sea's own index; a mirrored world's (1.333 where the world predates its
+    # index node: mirror_below_horizon), so that the copy is that world there.
+    ior = (calm_sea_ior(world) or 1.333) if is_mirrored(world) else group.inputs["IOR"].default_value
+    _set(nt.nodes[ALONG_R_IOR].outputs[0], "default_value", ior)
     _set(nt.nodes[EMISSION].inputs["Strength"], "default_value", strength)
     return True
 
@@ -198,6 +229,25 @@ def follow(scene, objects, world_changed):
             show_sky(material, scene.world)
 
 
+def _copy_settings(source, node):
+    """A texture node's own settings (a Sky Texture's model and sun, an Environment Texture's image,
+    projection and interpolation), copied as they are."""
+    for prop in source.bl_rna.properties:
+        if prop.identifier not in _NODE_BASE and not prop.is_readonly:
+            _set(node, prop.identifier, getattr(source, prop.identifier))
+
+
+def _copy_mapping(source, mapping):
+    """The world's Mapping of its view direction onto the copy's, or none (a point unmoved)."""
+    _set(mapping, "vector_type", "POINT" if source is None else source.vector_type)
+    for name in _MAPPING_INPUTS:
+        socket = shading.input_socket(mapping, name)
+        if source is not None:
+            _set(socket, "default_value", tuple(shading.input_socket(source, name).default_value))
+        else:
+            _set(socket, "default_value", (1.0, 1.0, 1.0) if name == "Scale" else (0.0, 0.0, 0.0))
+
+
 def _set(owner, attr, value):
     """Set only a value that differs: every write tags the material, and EEVEE recompiles it."""
     old = getattr(owner, attr)
@@ -209,27 +259,32 @@ def _set(owner, attr, value):
 def _build(nt, group, kind):
     """sky x (Sky Weight + Sky Mirror Weight) as emission, added to Shader Sky Below. The sky is
     looked up along T from under the water (Backfacing), where only Sky Weight is not 0, and
-    above it along R as the world shows it (mirrored below the horizon where the world is:
-    optics.calm_sea, switched by the ALONG_R_MIRRORED value), where only Sky Mirror Weight is not
-    0: one copy serves both (a second Sky Texture for R cost the sea's EEVEE frame 0.3 s of
-    3.55 at 160x90, docs/light-model.md, session 26)."""
+    above it along R, below the horizon as a calm sea of the ALONG_R_IOR value reflects it
+    (optics.calm_sea), where only Sky Mirror Weight is not 0: one copy serves both (a second Sky
+    Texture for R cost the sea's EEVEE frame 0.3 s of 3.55 at 160x90, docs/light-model.md, session
+    26)."""
     before = {n.name for n in nt.nodes}
     b = expr.Builder(nt, x0=-400.0)
-    values = []
-    for name, label in ((ALONG_R_MIRRORED, "Sky mirrored below the horizon"), (ALONG_R_IOR, "Sea IOR")):
-        n = b.node("ShaderNodeValue", depth=0)
-        n.name, n.label = name, label
-        values.append(Sock(b, n.outputs[0]))
-    mirrored, ior = values
+    n = b.node("ShaderNodeValue", depth=0)
+    n.name, n.label = ALONG_R_IOR, "Sea IOR"
+    ior = Sock(b, n.outputs[0])
     R = Sock(b, group.outputs["R"], vector=True)
     calm, calm_weight = optics.calm_sea(R, ior)
     below = Sock(b, b.node("ShaderNodeNewGeometry", depth=0).outputs["Backfacing"])
-    sky = b.node(kind, depth=b.depth(calm, below) + 2)
+    along, depth = None, b.depth(calm, below) + 1  # a colour is the same every way
+    if kind in _KINDS:
+        along = expr.vmix(calm, Sock(b, group.outputs["T"], vector=True), below)
+        depth = b.depth(along)
+        if kind == "ShaderNodeTexEnvironment":  # through the world's Mapping (_copy_mapping)
+            mapping = b.node("ShaderNodeMapping", depth=depth)
+            mapping.name = mapping.label = MAPPING
+            nt.links.new(along.socket, shading.input_socket(mapping, "Vector"))
+            along, depth = Sock(b, mapping.outputs["Vector"], vector=True), depth + 1
+    sky = b.node(kind, depth=depth)
     sky.name = sky.label = SKY
-    if kind == "ShaderNodeTexSky":
-        along = expr.vmix(expr.vmix(R, calm, mirrored), Sock(b, group.outputs["T"], vector=True), below)
+    if along is not None:
         nt.links.new(along.socket, shading.input_socket(sky, "Vector"))
-    mirror_weight = expr.mix(1.0, calm_weight, mirrored) * Sock(b, group.outputs["Sky Mirror Weight"])
+    mirror_weight = calm_weight * Sock(b, group.outputs["Sky Mirror Weight"])
     weight = Sock(b, group.outputs["Sky Weight"], vector=True) + expr.splat(mirror_weight)
     radiance = Sock(b, sky.outputs["Color"], vector=True) * weight
     radiance.socket.node.name = radiance.socket.node.label = RADIANCE

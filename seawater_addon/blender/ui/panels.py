@@ -197,6 +197,9 @@ class SEAWATER_PT_lighting(_SeaWaterPanel, bpy.types.Panel):
 def _draw_sky_below(layout, context):
     """The world's sky below the horizon: its own, or as the sea reflects it (ops_sky)."""
     world = context.scene.world
+    if world is not None and sky_below.world_background(world) is None:
+        # EEVEE then refracts the sky unbent into Snell's window (look/sky_below.py).
+        layout.label(text="EEVEE under water: this sky is not copied", icon="INFO")
     if sky_below.sky_texture(world) is None:
         return
     op = "seawater.sky_below_horizon"
