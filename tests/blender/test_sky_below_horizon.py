@@ -102,6 +102,18 @@ def _links(nt):
     )
 
 
+def _assert_mirrored_at_ior_1_5(world_only, world, tmp_path):
+    """``world`` 10 and 60 degrees below the horizon is F at n = 1.5 times itself as far above,
+    rendered as the world alone (the sea is in the context scene, not in world_only's)."""
+    world_only.world, kept = world, world_only.world
+    try:
+        for degrees, fresnel in ((10.0, 0.4099), (60.0, 0.04004)):
+            ratio = _radiance(world_only, -degrees, tmp_path) / _radiance(world_only, degrees, tmp_path)
+            assert ratio == pytest.approx([fresnel] * 3, rel=0.01)
+    finally:
+        world_only.world = kept
+
+
 def test_the_panel_mirrors_the_artist_s_sky_with_the_sea_s_ior(artist_sky, world_only, tmp_path):
     import bpy
 
@@ -109,14 +121,7 @@ def test_the_panel_mirrors_the_artist_s_sky_with_the_sea_s_ior(artist_sky, world
     plain = (_links(nt), len(nt.nodes))
     assert bpy.ops.seawater.sky_below_horizon() == {"FINISHED"}
     assert sky_below.calm_sea_ior(artist_sky) == pytest.approx(1.5)
-    # Rendered as the world alone (the sea is in the context scene, not in world_only's).
-    world_only.world, kept = artist_sky, world_only.world
-    try:
-        for degrees, fresnel in ((10.0, 0.4099), (60.0, 0.04004)):
-            ratio = _radiance(world_only, -degrees, tmp_path) / _radiance(world_only, degrees, tmp_path)
-            assert ratio == pytest.approx([fresnel] * 3, rel=0.01)
-    finally:
-        world_only.world = kept
+    _assert_mirrored_at_ior_1_5(world_only, artist_sky, tmp_path)
     # Again, after an IOR edit: the index is set, nothing is built twice.
     mirrored = (_links(nt), len(nt.nodes))
     assert bpy.ops.seawater.sky_below_horizon() == {"FINISHED"}
@@ -174,3 +179,32 @@ def test_a_mirror_from_before_its_frame_is_left_alone(artist_sky):
         with pytest.raises(RuntimeError, match="older Sea Water"):
             bpy.ops.seawater.sky_below_horizon(reflect=reflect)
     assert (_links(nt), len(nt.nodes)) == before
+
+
+def test_the_panel_mirrors_an_hdri_before_its_mapping_and_gives_it_back(scene, world_only, tmp_path):
+    """An HDRI world set up as artists do (tests/world_copy.py: a Mapping of Texture Coordinate >
+    Generated, rotated) is mirrored as a Sky Texture is: the calm sea's mirror goes in before the
+    Mapping, so the HDRI 10 and 60 degrees below the horizon is F(1.5) times itself as far above it
+    (the hand values above), the sea's material still copies the world, and The World's Own Sky
+    wires it as the artist had it."""
+    import bpy
+    from world_copy import hdri_world, write_hdri
+
+    from seawater_addon.blender.look import shading
+
+    before, (world, env, mapping) = scene.world, hdri_world(write_hdri(Path(tmp_path) / "hdri.exr"))
+    scene.world = world
+    try:
+        assert bpy.ops.seawater.add_sea(resolution=16, waves=4) == {"FINISHED"}
+        shading.surface_node(bpy.context.active_object.active_material).inputs["IOR"].default_value = 1.5
+        nt = world.node_tree
+        plain = (_links(nt), len(nt.nodes))
+        assert bpy.ops.seawater.sky_below_horizon() == {"FINISHED"}
+        assert mapping.inputs["Vector"].links[0].from_node.name == sky_below.MIRROR
+        assert sky_below.world_background(world)[0] == env
+        _assert_mirrored_at_ior_1_5(world_only, world, tmp_path)
+        assert bpy.ops.seawater.sky_below_horizon(reflect=False) == {"FINISHED"}
+        assert (_links(nt), len(nt.nodes)) == plain
+    finally:
+        scene.world = before
+        bpy.data.worlds.remove(world)

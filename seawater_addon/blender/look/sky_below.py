@@ -86,34 +86,45 @@ def world_background(world):
 def world_mapping(tex):
     """The Mapping node between a world's view direction and its texture ``tex``; None where the
     texture reads the direction itself (its Vector unlinked, or linked to a Texture Coordinate's
-    Generated: a world's view direction), False where it reads anything else (not copied)."""
+    Generated: a world's view direction, or to the direction mirrored into the upper half,
+    :func:`mirror_below_horizon`), False where it reads anything else (not copied)."""
     links = shading.input_socket(tex, "Vector").links
-    if not links:
+    if not links or _is_view(links[0]):
         return None
-    node, socket = links[0].from_node, links[0].from_socket
-    if node.bl_idname == "ShaderNodeTexCoord":
-        return None if socket.identifier == "Generated" else False
+    node = links[0].from_node
     if node.bl_idname != "ShaderNodeMapping" or any(shading.input_socket(node, k).links for k in _MAPPING_INPUTS):
         return False
     links = shading.input_socket(node, "Vector").links
-    if not links or links[0].from_node.bl_idname != "ShaderNodeTexCoord":
-        return False
-    return node if links[0].from_socket.identifier == "Generated" else False
+    return node if links and _is_view(links[0]) else False
+
+
+def _is_view(link):
+    """Whether a world's link carries its view direction (or :func:`mirror_below_horizon`'s mirror of it)."""
+    node, socket = link.from_node, link.from_socket
+    return node.name == MIRROR or (node.bl_idname == "ShaderNodeTexCoord" and socket.identifier == "Generated")
+
+
+def _direction_input(tex):
+    """The socket that takes a world texture's view direction: its Mapping's Vector where it has one."""
+    mapping = world_mapping(tex) if tex.bl_idname == "ShaderNodeTexEnvironment" else None
+    return shading.input_socket(mapping or tex, "Vector")
 
 
 def mirror_below_horizon(nt, tex, ior):
-    """Show the Sky Texture ``tex`` of the world tree ``nt`` below the horizon as a calm sea of
-    refractive index ``ior`` reflects it: the sky mirrored in the horizontal plane, times Schlick's
-    F (Eq. 4) at the angle the view ray meets the water. For a horizon sea's world: past a patch's
-    edge the world below the horizon is in view. Run again on a mirrored world, it sets the index
-    and builds nothing (:func:`calm_sea_ior`, :func:`unmirror`).
+    """Show the Sky Texture or HDRI (an Environment Texture, :func:`world_mapping`) ``tex`` of the
+    world tree ``nt`` below the horizon as a calm sea of refractive index ``ior`` reflects it: the
+    sky mirrored in the horizontal plane (before the HDRI's Mapping), times Schlick's F (Eq. 4) at
+    the angle the view ray meets the water. For a horizon sea's world: past a patch's edge the
+    world below the horizon is in view. Run again on a mirrored world, it sets the index and
+    builds nothing (:func:`calm_sea_ior`, :func:`unmirror`).
 
-    Why: a physical sky is dark below the horizon, and EEVEE reflects the world probe where a
-    wave's back sends the view ray down (Cycles' ray meets the next wave instead); the default
-    scene drew dark lines along the crests, 0.015 darker than Cycles in its fifth sixth of rows.
-    The bare mirror fixed that (near the horizon F is ~1) but lit the boat's hull from below with
-    the zenith's full sky in EEVEE, whose diffuse light comes from the world: 3.0 % of blocks
-    apart at 160x90; with F, 1.7 %. Looking straight down F is F0, 0.020 at n = 1.333."""
+    Why: a physical sky is dark below the horizon (a sky-only HDRI too; another shows its ground),
+    and EEVEE reflects the world probe where a wave's back sends the view ray down (Cycles' ray
+    meets the next wave instead); the default scene drew dark lines along the crests, 0.015 darker
+    than Cycles in its fifth sixth of rows. The bare mirror fixed that (near the horizon F is ~1)
+    but lit the boat's hull from below with the zenith's full sky in EEVEE, whose diffuse light
+    comes from the world: 3.0 % of blocks apart at 160x90; with F, 1.7 %. Looking straight down F
+    is F0, 0.020 at n = 1.333."""
     if CALM_SEA in nt.nodes:
         if CALM_SEA_IOR in nt.nodes:  # one mirrored before the index was a node keeps 1.333
             nt.nodes[CALM_SEA_IOR].outputs[0].default_value = ior
@@ -126,7 +137,7 @@ def mirror_below_horizon(nt, tex, ior):
     n.outputs[0].default_value = ior
     mirror, weight = optics.calm_sea(view, Sock(b, n.outputs[0]))
     mirror.socket.node.name = mirror.socket.node.label = MIRROR
-    b.link(mirror.socket, shading.input_socket(tex, "Vector"))
+    b.link(mirror.socket, _direction_input(tex))  # before the world's Mapping, where it has one
     seen = expr.scale(Sock(b, tex.outputs["Color"], vector=True), weight)
     seen.socket.node.name = seen.socket.node.label = CALM_SEA
     for link in list(tex.outputs["Color"].links):  # the Background it fed
@@ -152,25 +163,34 @@ def calm_sea_ior(world):
 
 
 def sky_texture(world):
-    """The world's Sky Texture where :func:`mirror_below_horizon` can mirror it (or has), else None."""
+    """The world's Sky Texture or HDRI where :func:`mirror_below_horizon` can mirror it (or has), else None."""
     found = world_background(world)
-    return found[0] if found is not None and getattr(found[0], "bl_idname", None) == "ShaderNodeTexSky" else None
+    return found[0] if found is not None and getattr(found[0], "bl_idname", None) in _KINDS else None
 
 
 def unmirror(nt):
-    """Undo :func:`mirror_below_horizon`: the Sky Texture feeds what the calm sea fed, looked up
-    along the view direction again, and the nodes it added are gone. False where there were none."""
+    """Undo :func:`mirror_below_horizon`: the texture feeds what the calm sea fed, looked up along
+    the view direction again (an HDRI's Mapping gets a Texture Coordinate's Generated back), and
+    the nodes it added are gone. False where there were none."""
     seen, frame = nt.nodes.get(CALM_SEA), nt.nodes.get(CALM_SEA_FRAME)
     if seen is None or frame is None:
         return False
     tex = seen.inputs[0].links[0].from_node if seen.inputs[0].links else None
     targets = [link.to_socket for link in seen.outputs[0].links]
+    mirror = nt.nodes.get(MIRROR)
+    into = [lk.to_socket for lk in mirror.outputs[0].links] if mirror is not None else []
+    mapped = [socket for socket in into if socket.node.bl_idname == "ShaderNodeMapping"]
     for node in [n for n in nt.nodes if n.parent == frame]:
         nt.nodes.remove(node)
     nt.nodes.remove(frame)
     if tex is not None:
         for socket in targets:
             nt.links.new(tex.outputs["Color"], socket)
+    if mapped:
+        coords = next((n for n in nt.nodes if n.bl_idname == "ShaderNodeTexCoord"), None)
+        coords = coords or nt.nodes.new("ShaderNodeTexCoord")
+        for socket in mapped:
+            nt.links.new(coords.outputs["Generated"], socket)
     return True
 
 

@@ -81,7 +81,7 @@ class SEAWATER_OT_add_sea(bpy.types.Operator):
             settings.sun = sun  # its update wires every sea material of the scene
         notes += [f"turned on {what}" for what in render_setup.enable_preview(scene)]
         if params.extent == "HORIZON" and ops_sky.offers_mirror(scene.world):
-            notes.append(f"Lighting > {ops_sky.LABEL} shows the world's Sky Texture there as the sea reflects it")
+            notes.append(f"Lighting > {ops_sky.LABEL} shows the world's sky there as the sea reflects it")
         for o in context.selected_objects:
             o.select_set(False)
         obj.select_set(True)

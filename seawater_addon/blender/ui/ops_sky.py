@@ -10,13 +10,13 @@ LABEL = "Reflect the Sky Below the Horizon"
 
 
 def offers_mirror(world):
-    """Whether ``world`` is a Sky Texture world the operator can mirror and has not."""
+    """Whether ``world`` is a Sky Texture or HDRI world the operator can mirror and has not."""
     return sky_below.sky_texture(world) is not None and not sky_below.is_mirrored(world) and world.library is None
 
 
 class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator):
-    """Show the world's Sky Texture below the horizon as a calm sea of the active sea's IOR
-    reflects it (a physical sky is dark there, and EEVEE reflects it along the crests), or
+    """Show the world's Sky Texture or HDRI below the horizon as a calm sea of the active sea's
+    IOR reflects it (a physical sky is dark there, and EEVEE reflects it along the crests), or
     give the world its own sky back"""
 
     bl_idname = "seawater.sky_below_horizon"
@@ -35,7 +35,7 @@ class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator
             return False
         world = context.scene.world
         if sky_below.sky_texture(world) is None:
-            cls.poll_message_set("The world's colour is not a Sky Texture (a plain colour needs no mirror)")
+            cls.poll_message_set("The world's colour is not a Sky Texture or an HDRI (a plain colour needs no mirror)")
             return False
         if world.library is not None:
             cls.poll_message_set("The world is linked from a library and cannot be edited")
