@@ -6,9 +6,9 @@ surface's rays without bending them: from 3 m down it showed the sky 37-49 degre
 zenith where the bent rays (and Cycles) see 53-90, and the window came out ~0.08 too dark. Where
 the world is one the material can copy (a Background of a constant colour, of a Sky Texture, or
 of an Environment Texture, an HDRI, looked up along the view direction or through a Mapping of
-it), the material looks the sky up itself along the bent ray T of Eq. 3 and adds it, weighted by the
-surface group's Sky Weight ((1 - F) and Beer-Lambert on the view ray's way up), in place of the
-refraction closure from below. Cycles keeps tracing real rays. What the window shows of objects
+it), the material looks the sky up itself along the bent ray T of Eq. 3 and adds it, weighted by
+the surface group's Sky Weight ((1 - F) and Beer-Lambert on the view ray's way up), in place of
+the refraction closure from below. Cycles keeps tracing real rays. What the window shows of objects
 above the water is then the sky alone in EEVEE (docs/light-model.md).
 
 Above the water the same copy takes the share optics.eevee_sky_share of EEVEE's reflection for
@@ -162,7 +162,7 @@ def calm_sea_ior(world):
     return world.node_tree.nodes[CALM_SEA_IOR].outputs[0].default_value
 
 
-def sky_texture(world):
+def mirrorable_sky(world):
     """The world's Sky Texture or HDRI where :func:`mirror_below_horizon` can mirror it (or has), else None."""
     found = world_background(world)
     return found[0] if found is not None and getattr(found[0], "bl_idname", None) in _KINDS else None

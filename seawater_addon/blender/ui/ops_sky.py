@@ -11,7 +11,7 @@ LABEL = "Reflect the Sky Below the Horizon"
 
 def offers_mirror(world):
     """Whether ``world`` is a Sky Texture or HDRI world the operator can mirror and has not."""
-    return sky_below.sky_texture(world) is not None and not sky_below.is_mirrored(world) and world.library is None
+    return sky_below.mirrorable_sky(world) is not None and not sky_below.is_mirrored(world) and world.library is None
 
 
 class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator):
@@ -34,7 +34,7 @@ class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator
         if not super().poll(context):
             return False
         world = context.scene.world
-        if sky_below.sky_texture(world) is None:
+        if sky_below.mirrorable_sky(world) is None:
             cls.poll_message_set("The world's colour is not a Sky Texture or an HDRI (a plain colour needs no mirror)")
             return False
         if world.library is not None:
@@ -59,7 +59,7 @@ class SEAWATER_OT_sky_below_horizon(sea_object.ActiveSeaPoll, bpy.types.Operator
             self.report({"ERROR"}, f"{sea.name} has no sea material to take the IOR from")
             return {"CANCELLED"}
         ior = group.inputs["IOR"].default_value
-        sky_below.mirror_below_horizon(world.node_tree, sky_below.sky_texture(world), ior)
+        sky_below.mirror_below_horizon(world.node_tree, sky_below.mirrorable_sky(world), ior)
         msg = f"Below the horizon {world.name} shows its sky as a calm sea of IOR {ior:.3f} reflects it"
         if sea.seawater.extent != "HORIZON":  # pyright: ignore[reportAttributeAccessIssue]  registered by props
             msg += " (past this patch's edge too)"

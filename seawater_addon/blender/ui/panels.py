@@ -200,7 +200,7 @@ def _draw_sky_below(layout, context):
     if world is not None and sky_below.world_background(world) is None:
         # EEVEE then refracts the sky unbent into Snell's window (look/sky_below.py).
         layout.label(text="EEVEE under water: this sky is not copied", icon="INFO")
-    if sky_below.sky_texture(world) is None:
+    if sky_below.mirrorable_sky(world) is None:
         return
     op = "seawater.sky_below_horizon"
     if not sky_below.is_mirrored(world):
