@@ -98,10 +98,10 @@ def eevee_sky_share(rz, vz):
 
 
 def calm_sea(direction, ior):
-    """What a world whose sky is mirrored below the horizon (look/sky_below.py) shows along
-    ``direction``: the sky looked up along the direction mirrored into the upper half, times a
-    weight, 1 above the horizon and below it Schlick's F (Eq. 4) at the angle a calm sea of
-    refractive index ``ior`` meets the ray. Returns (lookup direction, weight)."""
+    """What a calm sea of refractive index ``ior`` shows of the sky along ``direction`` (a mirrored
+    world, and the sea material's copy of the world along R: look/sky_below.py): the sky looked up
+    along the direction mirrored into the upper half, times a weight, 1 above the horizon and below
+    it Schlick's F (Eq. 4) at the angle the sea meets the ray. Returns (lookup direction, weight)."""
     z = dot(direction, (0.0, 0.0, 1.0))
     mirrored = combine(dot(direction, (1.0, 0.0, 0.0)), dot(direction, (0.0, 1.0, 0.0)), absolute(z))
     f, _f0 = fresnel(absolute(z), 1.0, ior)
