@@ -1,7 +1,9 @@
 """Fresh process: run each operator as the UI does (with an undo step), undo, compare the scene with
 the state before, redo, compare with the state after. Prints one RESULT line of JSON.
 
-Undo reloads data-blocks, so everything is looked up again by name after each step.
+Undo reloads data-blocks, so everything is looked up again by name after each step. Blender 5.2's
+undo now and then brings a sea material back without its surface group (derive.on_undo): the
+step is then redone and undone again, as the panel tells the artist, and counted.
 """
 
 import json
@@ -37,6 +39,15 @@ def fingerprint():
                 i.name: _plain(i.default_value) for i in node.inputs if hasattr(i, "default_value")
             }
     return fp
+
+
+def lost_surfaces():
+    """The seas whose material lost its surface group, each with the error its panel shows."""
+    return [
+        (o.name, o.seawater.error)
+        for o in bpy.data.objects
+        if o.seawater.is_sea and shading.surface_lost(o.active_material)
+    ]
 
 
 def _plain(v):
@@ -105,9 +116,23 @@ for label, action in STEPS:
     after = fingerprint()
     bpy.ops.ed.undo()
     undone = fingerprint()
+    lost = lost_surfaces()  # after the evaluation the fingerprint makes: the loss may show only then
+    if lost:  # Blender's rare undo glitch: the artist's way back, then the comparison as usual
+        bpy.ops.ed.redo()
+        bpy.ops.ed.undo()
+        undone = fingerprint()
     bpy.ops.ed.redo()
     redone = fingerprint()
     diff = sorted(k for k in set(before) | set(undone) if before.get(k) != undone.get(k))
     rediff = sorted(k for k in set(after) | set(redone) if after.get(k) != redone.get(k))
-    results.append({"step": label, "changed": before != after, "undo_diff": diff, "redo_diff": rediff})
+    results.append(
+        {
+            "step": label,
+            "changed": before != after,
+            "undo_diff": diff,
+            "redo_diff": rediff,
+            "lost": lost,
+            "lost_after_retry": lost_surfaces(),
+        }
+    )
 print("RESULT " + json.dumps(results))

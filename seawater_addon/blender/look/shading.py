@@ -47,6 +47,13 @@ def surface_node(material):
     return material.node_tree.nodes.get(GROUP_NODE) if material and material.node_tree else None
 
 
+def surface_lost(material) -> bool:
+    """A sea material whose surface node has lost its group, and with it its sockets, their values
+    and links. Blender 5.2's undo does this now and then (derive.on_undo); nothing else should."""
+    node = surface_node(material)
+    return node is not None and node.bl_idname == "ShaderNodeGroup" and node.node_tree is None
+
+
 PASS_PREFIX = "seawater_"
 
 

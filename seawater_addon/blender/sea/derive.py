@@ -38,6 +38,9 @@ def update_sea(obj, scene=None) -> bool:
             sea_object.set_params(linked, params)
             sea_object.set_modifier_inputs(linked, params)
         material = obj.active_material
+        if shading.surface_lost(material):
+            s.error = LOST_SURFACE
+            return False
         if shading.surface_node(material) is not None:
             shading.upgrade_detail_lost(material.node_tree)
             shading.link_object_path(material.node_tree)
@@ -56,6 +59,49 @@ def update_sea(obj, scene=None) -> bool:
         s.error = str(e)
         return False
     return True
+
+
+# Measured with tests/blender/undo_check.py on 5.2.3: 2 runs of about 600 without a handler here,
+# after an undo that reads the material back and keeps the group; the redo step still has it.
+LOST_SURFACE = "Undo lost this sea material's surface group (a Blender bug, rare): Redo, then Undo again brings it back"
+
+
+def _say_lost(objects):
+    """The seas among ``objects`` whose material lost its surface group say so in their panel
+    (and on stderr); those whose material has it again stop saying so."""
+    for obj in objects:
+        if not sea_object.is_sea(obj):
+            continue
+        s = obj.seawater
+        lost = shading.surface_lost(obj.active_material)
+        if lost and s.error != LOST_SURFACE:
+            s.error = LOST_SURFACE
+            print(f"seawater: {obj.name}: {LOST_SURFACE}", file=sys.stderr)
+        elif not lost and s.error == LOST_SURFACE:
+            s.error = ""
+
+
+@persistent
+def on_undo(*_args):
+    """After an undo or redo: a sea whose material came back without its surface group says so,
+    with the way back. The sockets' values went with the group, so nothing is rebuilt from
+    defaults behind the artist's back."""
+    # A handler must not raise: a failure is reported on stderr.
+    try:
+        _say_lost(bpy.data.objects)
+    except Exception:  # noqa: BLE001  reported, not hidden
+        print("seawater: could not check the seas after an undo:", file=sys.stderr)
+        traceback.print_exc()
+
+
+def _lost_after_evaluation(scene, depsgraph):
+    """The same for a material the depsgraph has just updated (the loss may show only then); the
+    scene's objects are looked at only when one of them has lost its group."""
+    if depsgraph is None or not depsgraph.id_type_updated("MATERIAL"):
+        return
+    materials = [u.id.original for u in depsgraph.updates if isinstance(u.id, bpy.types.Material)]
+    if any(shading.surface_lost(m) for m in materials):
+        _say_lost(scene.objects)
 
 
 @persistent
@@ -134,6 +180,7 @@ def on_depsgraph_update(scene, depsgraph=None):
             check(scene, objects)
         world_changed = depsgraph is None or depsgraph.id_type_updated("WORLD") or depsgraph.id_type_updated("SCENE")
         sky_below.follow(scene, objects, world_changed)
+        _lost_after_evaluation(scene, depsgraph)
     except Exception:  # noqa: BLE001  reported, not hidden
         print("seawater: could not bring the scene's seas up to date after an edit:", file=sys.stderr)
         traceback.print_exc()

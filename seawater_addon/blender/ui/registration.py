@@ -10,12 +10,14 @@ from . import ops_bake, ops_normal_map, ops_presets, ops_render, ops_sea, ops_sk
 
 MODULES = (props, ops_sea, ops_bake, ops_presets, ops_normal_map, ops_render, ops_sky, panels)
 # Work that only runs with the add-on: fast viewport playback and floor caustics per frame,
-# and rebuilding older node groups when a file loads.
+# rebuilding older node groups when a file loads, and a sea that an undo broke saying so.
 HANDLERS = (
     (bpy.app.handlers.frame_change_post, fast_playback.on_frame_change),
     (bpy.app.handlers.frame_change_post, caustics_floor.on_frame_change),
     (bpy.app.handlers.load_post, derive.on_load),
     (bpy.app.handlers.depsgraph_update_post, derive.on_depsgraph_update),
+    (bpy.app.handlers.undo_post, derive.on_undo),
+    (bpy.app.handlers.redo_post, derive.on_undo),
 )
 
 
