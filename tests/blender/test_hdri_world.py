@@ -53,6 +53,16 @@ def test_the_sea_copies_an_hdri_world_with_its_mapping_and_follows_its_edits(sce
         mapping.inputs["Rotation"].default_value = (0.0, 0.0, 0.5)
         env.projection = "MIRROR_BALL"
         assert shown_sky(material).projection == "MIRROR_BALL"
+        # An image sequence plays the same frames in the copy (the Image Texture panel's settings).
+        env.image_user.frame_duration, env.image_user.frame_offset = 48, 3
+        env.image_user.use_cyclic = env.image_user.use_auto_refresh = True
+        played = shown_sky(material).image_user
+        assert (played.frame_duration, played.frame_offset, played.use_cyclic, played.use_auto_refresh) == (
+            48,
+            3,
+            True,
+            True,
+        )
         assert tuple(copy.inputs["Rotation"].default_value) == pytest.approx((0.0, 0.0, 0.5))
         # The texture on the view direction itself: a Mapping of none, a point unmoved.
         world.node_tree.links.remove(env.inputs["Vector"].links[0])

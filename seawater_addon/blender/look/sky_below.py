@@ -251,10 +251,15 @@ def follow(scene, objects, world_changed):
 
 def _copy_settings(source, node):
     """A texture node's own settings (a Sky Texture's model and sun, an Environment Texture's image,
-    projection and interpolation), copied as they are."""
+    projection and interpolation, and which frames of an image sequence or movie it plays),
+    copied as they are."""
     for prop in source.bl_rna.properties:
         if prop.identifier not in _NODE_BASE and not prop.is_readonly:
             _set(node, prop.identifier, getattr(source, prop.identifier))
+    if hasattr(source, "image_user"):  # frame_current is the frame shown now, set by auto refresh
+        for prop in source.image_user.bl_rna.properties:
+            if not prop.is_readonly and prop.identifier != "frame_current":
+                _set(node.image_user, prop.identifier, getattr(source.image_user, prop.identifier))
 
 
 def _copy_mapping(source, mapping):
