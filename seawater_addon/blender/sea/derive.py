@@ -61,8 +61,9 @@ def update_sea(obj, scene=None) -> bool:
     return True
 
 
-# Measured with tests/blender/undo_check.py on 5.2.3: 2 runs of about 600 without a handler here,
-# after an undo that reads the material back and keeps the group; the redo step still has it.
+# Measured with tests/blender/undo_check.py on 5.2.3: 4 runs of about 2900 here, after an undo
+# that reads the material back and keeps the group; the loss is there before any handler runs (its
+# sockets already gone), and the redo step still has the material whole.
 LOST_SURFACE = "Undo lost this sea material's surface group (a Blender bug, rare): Redo, then Undo again brings it back"
 
 
