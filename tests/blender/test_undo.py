@@ -27,16 +27,13 @@ def test_undo_and_redo_after_every_operator(root, tmp_path, reliability):
 
 
 def test_a_sea_whose_material_lost_its_surface_group_says_how_to_get_it_back(scene):
-    """The state Blender's undo leaves now and then (derive.on_undo), made by hand: the handlers
-    after an evaluation and after an undo, and an edit of the sea, name it and the way back
-    instead of failing on a missing socket."""
+    """The state Blender's undo leaves now and then (derive.on_undo), made by hand: the handler
+    after an undo and an edit of the sea name it and the way back instead of failing on a
+    missing socket."""
     sea = sea_object.create_sea(scene.collection, SeaParams(), material=shading.sea_material(scene=scene))
     material = sea.active_material
     shading.surface_node(material).node_tree = None
     assert shading.surface_lost(material)
-    bpy.context.view_layer.update()  # the depsgraph's handler sees the updated material
-    assert sea.seawater.error == derive.LOST_SURFACE
-    sea.seawater.error = ""
     derive.on_undo(scene)
     assert sea.seawater.error == derive.LOST_SURFACE
     sea.seawater.error = ""

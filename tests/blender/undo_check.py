@@ -116,7 +116,7 @@ for label, action in STEPS:
     after = fingerprint()
     bpy.ops.ed.undo()
     undone = fingerprint()
-    lost = lost_surfaces()  # after the evaluation the fingerprint makes: the loss may show only then
+    lost = lost_surfaces()
     if lost:  # Blender's rare undo glitch: the artist's way back, then the comparison as usual
         bpy.ops.ed.redo()
         bpy.ops.ed.undo()

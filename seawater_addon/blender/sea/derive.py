@@ -95,16 +95,6 @@ def on_undo(*_args):
         traceback.print_exc()
 
 
-def _lost_after_evaluation(scene, depsgraph):
-    """The same for a material the depsgraph has just updated (the loss may show only then); the
-    scene's objects are looked at only when one of them has lost its group."""
-    if depsgraph is None or not depsgraph.id_type_updated("MATERIAL"):
-        return
-    materials = [u.id.original for u in depsgraph.updates if isinstance(u.id, bpy.types.Material)]
-    if any(shading.surface_lost(m) for m in materials):
-        _say_lost(scene.objects)
-
-
 @persistent
 def on_load(_filepath=None):
     """After a file loads: rebuild older node groups in place, re-derive the seas using them,
@@ -181,7 +171,6 @@ def on_depsgraph_update(scene, depsgraph=None):
             check(scene, objects)
         world_changed = depsgraph is None or depsgraph.id_type_updated("WORLD") or depsgraph.id_type_updated("SCENE")
         sky_below.follow(scene, objects, world_changed)
-        _lost_after_evaluation(scene, depsgraph)
     except Exception:  # noqa: BLE001  reported, not hidden
         print("seawater: could not bring the scene's seas up to date after an edit:", file=sys.stderr)
         traceback.print_exc()
